@@ -1,0 +1,2 @@
+add_subdirectory(facet)
+add_subdirectory(facet_bench)

@@ -1,0 +1,192 @@
+// facet: the headless renderer. Renders a scene file (or the embedded default scene) to an image.
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "facet/errors.hpp"
+#include "facet/renderer.hpp"
+#include "facet/scene_loader.hpp"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRenderError = 1;  // Vulkan or device failure
+constexpr int kExitBadInput = 2;     // bad flag, scene file or value
+
+constexpr const char* kUsage = R"(usage: facet [SCENE.json] [options]
+
+Renders SCENE.json (or, without one, the embedded default scene) headless and writes an image.
+
+options:
+  -o, --output PATH      image to write (default: <scene name>.png; .png, .exr, .jpg, .tif)
+  -s, --size WxH         image size in pixels (default 1024x512 for the default scene, else 512x512)
+  -m, --method METHOD    flat | gouraud | phong: overrides every object's method
+  -f, --format FORMAT    rgba8 (default, no gamma) | srgb8 | float (use with .exr)
+  -d, --device SEL       Vulkan device by index or name substring (default: $FACET_DEVICE,
+                         else lavapipe); the choice is printed
+      --validation       enable the Khronos validation layer; any message fails the run
+      --print-scene      print the embedded default scene's JSON and exit
+  -q, --quiet            print nothing but errors
+  -h, --help             this text
+
+exit status: 0 written, 1 Vulkan/device failure, 2 bad input (the message names file, field, value)
+)";
+
+struct Options {
+  std::optional<std::string> scene;
+  std::optional<std::string> output;
+  std::optional<std::pair<int, int>> size;
+  std::optional<facet::ShadingMethod> method;
+  facet::OutputFormat format = facet::OutputFormat::Rgba8;
+  std::string device;
+  bool validation = false;
+  bool quiet = false;
+  bool printScene = false;
+};
+
+[[noreturn]] void badFlag(const std::string& flag, const std::string& value,
+                          const std::string& why) {
+  throw facet::InputError("<command line>", flag, value.empty() ? "(missing)" : value, why);
+}
+
+int parseInt(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    badFlag(flag, text, "not an integer");
+  }
+  if (used != text.size()) badFlag(flag, text, "not an integer");
+  return value;
+}
+
+Options parse(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) badFlag(arg, "", "needs a value");
+      return argv[++i];
+    };
+    if (arg == "-h" || arg == "--help") {
+      std::fputs(kUsage, stdout);
+      std::exit(kExitOk);
+    } else if (arg == "-o" || arg == "--output") {
+      options.output = value();
+    } else if (arg == "-s" || arg == "--size") {
+      const std::string text = value();
+      const auto x = text.find('x');
+      if (x == std::string::npos) badFlag(arg, text, "expected WxH, e.g. 512x512");
+      options.size = {parseInt(arg, text.substr(0, x)), parseInt(arg, text.substr(x + 1))};
+    } else if (arg == "-m" || arg == "--method") {
+      const std::string text = value();
+      if (text == "flat")
+        options.method = facet::ShadingMethod::Flat;
+      else if (text == "gouraud")
+        options.method = facet::ShadingMethod::Gouraud;
+      else if (text == "phong")
+        options.method = facet::ShadingMethod::Phong;
+      else
+        badFlag(arg, text, "expected flat, gouraud or phong");
+    } else if (arg == "-f" || arg == "--format") {
+      const std::string text = value();
+      if (text == "rgba8")
+        options.format = facet::OutputFormat::Rgba8;
+      else if (text == "srgb8")
+        options.format = facet::OutputFormat::Rgba8Srgb;
+      else if (text == "float")
+        options.format = facet::OutputFormat::Rgba32F;
+      else
+        badFlag(arg, text, "expected rgba8, srgb8 or float");
+    } else if (arg == "-d" || arg == "--device") {
+      options.device = value();
+    } else if (arg == "--validation") {
+      options.validation = true;
+    } else if (arg == "--print-scene") {
+      options.printScene = true;
+    } else if (arg == "-q" || arg == "--quiet") {
+      options.quiet = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      badFlag(arg, arg, "unknown option (see --help)");
+    } else if (options.scene) {
+      badFlag("SCENE", arg, "only one scene file may be given");
+    } else {
+      options.scene = arg;
+    }
+  }
+  return options;
+}
+
+int run(int argc, char** argv) {
+  const Options options = parse(argc, argv);
+  if (options.printScene) {
+    std::fputs(facet::defaultSceneJson().c_str(), stdout);
+    return kExitOk;
+  }
+  const facet::Scene scene =
+      options.scene ? facet::loadSceneFile(*options.scene) : facet::defaultScene();
+
+  facet::RenderSettings settings;
+  if (options.size) {
+    settings.width = options.size->first;
+    settings.height = options.size->second;
+  } else if (!options.scene) {
+    settings.width = 1024;
+    settings.height = 512;
+  }
+  settings.method = options.method;
+  settings.format = options.format;
+
+  const std::string stem =
+      options.scene ? std::filesystem::path(*options.scene).stem().string() : "facet-default";
+  std::filesystem::path output = options.output.value_or(
+      stem + (settings.format == facet::OutputFormat::Rgba32F ? ".exr" : ".png"));
+
+  facet::RendererOptions rendererOptions;
+  rendererOptions.device = options.device;
+  rendererOptions.validation = options.validation;
+  rendererOptions.printDevice = !options.quiet;
+  facet::Renderer renderer(rendererOptions);
+  const facet::Image image = renderer.render(scene, settings);
+  if (renderer.validationMessageCount() > 0) {
+    std::fprintf(stderr, "facet: %llu validation message(s); not writing %s\n",
+                 static_cast<unsigned long long>(renderer.validationMessageCount()),
+                 output.string().c_str());
+    return kExitRenderError;
+  }
+  facet::writeImage(output, image);
+  const facet::FrameStats& stats = renderer.lastFrameStats();
+  if (!options.quiet) {
+    std::fprintf(stderr,
+                 "facet: %dx%d, %llu triangles, %d pipeline(s) built in %.1f ms, frame %.1f ms\n",
+                 settings.width, settings.height, static_cast<unsigned long long>(stats.triangles),
+                 stats.pipelinesCreated, stats.pipelineCreationMs, stats.gpuMs);
+    std::printf("%s\n", std::filesystem::absolute(output).string().c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const facet::InputError& e) {
+    std::fprintf(stderr, "facet: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const facet::DeviceError& e) {
+    std::fprintf(stderr, "facet: device error: %s\n", e.what());
+    return kExitRenderError;
+  } catch (const facet::VulkanError& e) {
+    std::fprintf(stderr, "facet: Vulkan error: %s\n", e.what());
+    return kExitRenderError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "facet: error: %s\n", e.what());
+    return kExitRenderError;
+  }
+}

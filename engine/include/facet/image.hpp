@@ -1,0 +1,38 @@
+// CPU-side images: what the renderer reads back and what the tools write. Row 0 is the top row.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace facet {
+
+enum class OutputFormat {
+  Rgba8,      // UNORM, the shading value itself (no gamma) -- the default, as the lecture's shaders
+  Rgba8Srgb,  // the shading value sRGB-encoded on store
+  Rgba32F,    // float, for accuracy work (EXR on disk)
+};
+const char* toString(OutputFormat format);
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  OutputFormat format = OutputFormat::Rgba8;
+  std::vector<std::uint8_t> bytes;  // Rgba8 / Rgba8Srgb: width * height * 4
+  std::vector<float> floats;        // Rgba32F: width * height * 4
+
+  // Channel value in [0, 1] (8-bit formats divided by 255).
+  double channel(int x, int y, int c) const {
+    const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4 + c;
+    return format == OutputFormat::Rgba32F ? static_cast<double>(floats[i]) : bytes[i] / 255.0;
+  }
+};
+
+// Writes through OpenImageIO; the format follows the extension (.png, .exr, .jpg, .tif, ...).
+// Writes to a temporary file beside `path` and renames it into place, so a failed or killed
+// write never leaves a partial image. Throws InputError on an unwritable path.
+void writeImage(const std::filesystem::path& path, const Image& image);
+// Reads an image written by writeImage (8-bit or float RGBA).
+Image readImage(const std::filesystem::path& path);
+
+}  // namespace facet

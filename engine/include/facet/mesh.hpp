@@ -1,0 +1,62 @@
+// Triangle meshes and the procedural shapes Facet ships. A Mesh is plain CPU data; the renderer
+// uploads it once and keys its GPU copy on the Mesh's address, so share meshes by shared_ptr.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace facet {
+
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;      // one per position; may be empty before computeVertexNormals
+  std::vector<std::uint32_t> indices;  // triangle list, counter-clockwise seen from the front
+
+  std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+// How vertex normals are formed from the faces around a vertex. The lecture's rule is the plain
+// sum of unit face normals (Unweighted); the others are offered by name.
+enum class NormalWeighting {
+  Unweighted,  // n = normalize(sum of unit face normals) -- the lecture's rule
+  Area,        // n = normalize(sum of unnormalised cross products) -- weights by twice the area
+  Angle,       // n = normalize(sum of unit face normals * corner angle)
+};
+
+// Replaces mesh.normals with normals averaged from the faces sharing each vertex (vertices are
+// shared by index only; a seam with duplicated positions keeps its crease). Degenerate
+// triangles contribute nothing; a vertex with no non-degenerate face gets a zero normal.
+void computeVertexNormals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::Unweighted);
+
+// UV sphere of the given radius at the origin, poles on +-Y, `segments` around and `rings` from
+// pole to pole; (segments + 1) * (rings + 1) vertices, normal = position / radius. This is the
+// "lecture sphere" layout of the peer benchmark.
+Mesh makeUvSphere(int segments, int rings, float radius = 1.0f);
+// Square in the XZ plane, centred at the origin, normal +Y, `divisions` quads per side.
+Mesh makePlane(float size = 2.0f, int divisions = 1);
+// Axis-aligned cube of the given edge length at the origin, 24 vertices, face normals.
+Mesh makeCube(float size = 2.0f);
+// Torus around +Y: `majorRadius` to the tube centre, `minorRadius` of the tube.
+Mesh makeTorus(float majorRadius, float minorRadius, int majorSegments, int minorSegments);
+
+// Bicubic Bezier patches (16 control points each, row-major) as in the classic teapot data set.
+struct BezierPatchSet {
+  std::vector<std::array<glm::dvec3, 16>> patches;
+};
+// Parses the ".bpt" text format (patch count; per patch "3 3" then 16 "x y z" lines). Throws
+// InputError naming `source` and the line on malformed input.
+BezierPatchSet parseBezierPatches(const std::string& text, const std::string& source);
+// The Utah teapot shipped with Facet (embedded; no file needed at run time).
+const BezierPatchSet& utahTeapotPatches();
+// Tessellates every patch into level x level quads; positions from the patch, normals from the
+// analytic derivatives (with the limit taken at degenerate corners). Converts the teapot's
+// Z-up data to Facet's Y-up world when `zUpToYUp` is set.
+Mesh tessellateBezierPatches(const BezierPatchSet& patches, int level, bool zUpToYUp = true);
+
+}  // namespace facet

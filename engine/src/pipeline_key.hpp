@@ -1,0 +1,41 @@
+// Everything that makes one pipeline differ from another: the specialization constants of the
+// shader pair and the fixed-function state. Plain data, hashed bytewise, so it has no padding.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+
+#include <vulkan/vulkan.h>
+
+namespace facet {
+
+struct PipelineKey {
+  std::uint32_t method = 2;       // spec constant 0: ShadingMethod
+  std::uint32_t lightCount = 0;   // spec constant 1
+  std::uint32_t lightKinds = 0;   // spec constant 2: 2 bits per light (0 dir, 1 point, 2 spot)
+  std::uint32_t twoSided = 0;     // spec constant 3
+  std::uint32_t specular = 1;     // spec constant 4
+  std::uint32_t cullMode = 0;     // VkCullModeFlags
+  std::uint32_t blend = 0;        // translucent: blending on, depth write off
+  std::uint32_t colorFormat = 0;  // VkFormat
+
+  bool operator==(const PipelineKey& other) const {
+    return std::memcmp(this, &other, sizeof(PipelineKey)) == 0;
+  }
+};
+static_assert(sizeof(PipelineKey) == 8 * sizeof(std::uint32_t), "PipelineKey must not pad");
+
+struct PipelineKeyHash {
+  std::size_t operator()(const PipelineKey& key) const noexcept {
+    // FNV-1a over the bytes: the key is small and padding-free.
+    const auto* bytes = reinterpret_cast<const unsigned char*>(&key);
+    std::size_t hash = 1469598103934665603ull;
+    for (std::size_t i = 0; i < sizeof(PipelineKey); ++i)
+      hash = (hash ^ bytes[i]) * 1099511628211ull;
+    return hash;
+  }
+};
+
+}  // namespace facet

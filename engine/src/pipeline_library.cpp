@@ -1,0 +1,174 @@
+#include "pipeline_library.hpp"
+
+#include <array>
+#include <cstddef>
+
+#include "gpu_layout.hpp"
+#include "vk/check.hpp"
+
+#include "facet_shaders/facet_frag.h"
+#include "facet_shaders/facet_vert.h"
+
+namespace facet {
+namespace {
+
+vk::ShaderModule makeModule(VkDevice device, const std::uint32_t* code, std::size_t bytes) {
+  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = bytes;
+  info.pCode = code;
+  VkShaderModule module = VK_NULL_HANDLE;
+  FACET_VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
+  return vk::ShaderModule(device, module);
+}
+
+vk::DescriptorSetLayout makeSetLayout(VkDevice device,
+                                      const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
+  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  info.bindingCount = static_cast<std::uint32_t>(bindings.size());
+  info.pBindings = bindings.data();
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  FACET_VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
+  return vk::DescriptorSetLayout(device, layout);
+}
+
+}  // namespace
+
+PipelineLibrary::PipelineLibrary(const vk::Context& context) : context_(context) {
+  VkDevice device = context.device();
+  vertex_ = makeModule(device, facet_facet_vert_spv, sizeof(facet_facet_vert_spv));
+  fragment_ = makeModule(device, facet_facet_frag_spv, sizeof(facet_facet_frag_spv));
+
+  constexpr VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  frameSetLayout_ =
+      makeSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, both, nullptr},
+                             {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, nullptr}});
+  meshSetLayout_ = makeSetLayout(
+      device, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}});
+
+  const std::array<VkDescriptorSetLayout, 2> sets = {frameSetLayout_.get(), meshSetLayout_.get()};
+  const VkPushConstantRange push{both, 0, sizeof(gpu::DrawData)};
+  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layoutInfo.setLayoutCount = static_cast<std::uint32_t>(sets.size());
+  layoutInfo.pSetLayouts = sets.data();
+  layoutInfo.pushConstantRangeCount = 1;
+  layoutInfo.pPushConstantRanges = &push;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  FACET_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+  layout_ = vk::PipelineLayout(device, layout);
+
+  VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  VkPipelineCache cache = VK_NULL_HANDLE;
+  FACET_VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
+  cache_ = vk::PipelineCache(device, cache);
+}
+
+VkPipeline PipelineLibrary::get(const PipelineKey& key, bool* created) {
+  auto found = pipelines_.find(key);
+  if (created) *created = found == pipelines_.end();
+  if (found != pipelines_.end()) return found->second.get();
+  return pipelines_.emplace(key, build(key)).first->second.get();
+}
+
+vk::Pipeline PipelineLibrary::build(const PipelineKey& key) const {
+  // Specialization constants 0..4, in the order of shaders/lighting.glsl.
+  const std::array<std::uint32_t, 5> constants = {key.method, key.lightCount, key.lightKinds,
+                                                  key.twoSided, key.specular};
+  std::array<VkSpecializationMapEntry, 5> entries{};
+  for (std::uint32_t i = 0; i < entries.size(); ++i)
+    entries[i] = {i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)};
+  VkSpecializationInfo specialization{};
+  specialization.mapEntryCount = static_cast<std::uint32_t>(entries.size());
+  specialization.pMapEntries = entries.data();
+  specialization.dataSize = sizeof(constants);
+  specialization.pData = constants.data();
+
+  std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
+  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = vertex_.get();
+  stages[0].pName = "main";
+  stages[0].pSpecializationInfo = &specialization;
+  stages[1] = stages[0];
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = fragment_.get();
+
+  // Vertices are pulled from storage buffers: no vertex input state.
+  VkPipelineVertexInputStateCreateInfo vertexInput{
+      VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPipelineInputAssemblyStateCreateInfo assembly{
+      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+
+  VkPipelineRasterizationStateCreateInfo raster{
+      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = key.cullMode;
+  // The viewport has a negative height (+Y up, as in OpenGL), which keeps the on-screen sense of
+  // winding: counter-clockwise on screen is front, as SHADING_MODEL.md says.
+  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  raster.lineWidth = 1.0f;
+
+  VkPipelineMultisampleStateCreateInfo multisample{
+      VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+
+  VkPipelineDepthStencilStateCreateInfo depth{
+      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = VK_TRUE;
+  depth.depthWriteEnable = key.blend ? VK_FALSE : VK_TRUE;
+  depth.depthCompareOp = VK_COMPARE_OP_LESS;
+
+  VkPipelineColorBlendAttachmentState attachment{};
+  attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                              VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  if (key.blend) {
+    attachment.blendEnable = VK_TRUE;
+    attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    attachment.colorBlendOp = VK_BLEND_OP_ADD;
+    attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    attachment.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
+  VkPipelineColorBlendStateCreateInfo blend{
+      VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend.attachmentCount = 1;
+  blend.pAttachments = &attachment;
+
+  const std::array<VkDynamicState, 2> dynamicStates = {VK_DYNAMIC_STATE_VIEWPORT,
+                                                       VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = static_cast<std::uint32_t>(dynamicStates.size());
+  dynamic.pDynamicStates = dynamicStates.data();
+
+  const VkFormat colorFormat = static_cast<VkFormat>(key.colorFormat);
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachmentFormats = &colorFormat;
+  rendering.depthAttachmentFormat = VK_FORMAT_D32_SFLOAT;
+
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  info.pNext = &rendering;
+  info.stageCount = static_cast<std::uint32_t>(stages.size());
+  info.pStages = stages.data();
+  info.pVertexInputState = &vertexInput;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &depth;
+  info.pColorBlendState = &blend;
+  info.pDynamicState = &dynamic;
+  info.layout = layout_.get();
+
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  FACET_VK_CHECK(
+      vkCreateGraphicsPipelines(context_.device(), cache_.get(), 1, &info, nullptr, &pipeline));
+  return vk::Pipeline(context_.device(), pipeline);
+}
+
+}  // namespace facet

@@ -1,0 +1,37 @@
+// Builds graphics pipelines on demand from a PipelineKey and keeps them: the shader pair is one
+// vertex and one fragment module; each key's specialization constants pick the variant.
+#pragma once
+
+#include <unordered_map>
+
+#include "pipeline_key.hpp"
+#include "vk/context.hpp"
+#include "vk/handle.hpp"
+
+namespace facet {
+
+class PipelineLibrary {
+ public:
+  explicit PipelineLibrary(const vk::Context& context);
+
+  // The pipeline for `key`, created on first use. `created` is set when it was built now.
+  VkPipeline get(const PipelineKey& key, bool* created = nullptr);
+  VkPipelineLayout layout() const { return layout_.get(); }
+  VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
+  VkDescriptorSetLayout meshSetLayout() const { return meshSetLayout_.get(); }
+  int size() const { return static_cast<int>(pipelines_.size()); }
+
+ private:
+  vk::Pipeline build(const PipelineKey& key) const;
+
+  const vk::Context& context_;
+  vk::ShaderModule vertex_;
+  vk::ShaderModule fragment_;
+  vk::DescriptorSetLayout frameSetLayout_;  // set 0: frame uniforms, object storage buffer
+  vk::DescriptorSetLayout meshSetLayout_;   // set 1: vertex and index storage buffers
+  vk::PipelineLayout layout_;
+  vk::PipelineCache cache_;
+  std::unordered_map<PipelineKey, vk::Pipeline, PipelineKeyHash> pipelines_;
+};
+
+}  // namespace facet

@@ -1,0 +1,551 @@
+#include "facet/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "facet/errors.hpp"
+#include "gpu_layout.hpp"
+#include "pipeline_library.hpp"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+#include "vk/resources.hpp"
+
+namespace facet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+VkFormat vulkanFormat(OutputFormat format) {
+  switch (format) {
+    case OutputFormat::Rgba8:
+      return VK_FORMAT_R8G8B8A8_UNORM;
+    case OutputFormat::Rgba8Srgb:
+      return VK_FORMAT_R8G8B8A8_SRGB;
+    case OutputFormat::Rgba32F:
+      return VK_FORMAT_R32G32B32A32_SFLOAT;
+  }
+  return VK_FORMAT_R8G8B8A8_UNORM;
+}
+
+std::uint32_t bytesPerPixel(OutputFormat format) {
+  return format == OutputFormat::Rgba32F ? 16u : 4u;
+}
+
+VkCullModeFlags vulkanCull(CullMode mode) {
+  switch (mode) {
+    case CullMode::None:
+      return VK_CULL_MODE_NONE;
+    case CullMode::Back:
+      return VK_CULL_MODE_BACK_BIT;
+    case CullMode::Front:
+      return VK_CULL_MODE_FRONT_BIT;
+  }
+  return VK_CULL_MODE_NONE;
+}
+
+gpu::MaterialData toGpu(const Material& m) {
+  return {m.ambient, m.diffuse, m.specular, m.emission, glm::vec4(m.shininess, 0.0f, 0.0f, 0.0f)};
+}
+
+std::uint32_t lightKind(const Light& light) {
+  if (light.directional()) return 0;
+  return light.spot() ? 2 : 1;
+}
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout from,
+                  VkImageLayout to) {
+  VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = srcStage;
+  barrier.srcAccessMask = srcAccess;
+  barrier.dstStageMask = dstStage;
+  barrier.dstAccessMask = dstAccess;
+  barrier.oldLayout = from;
+  barrier.newLayout = to;
+  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.image = image;
+  barrier.subresourceRange = {aspect, 0, 1, 0, 1};
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.imageMemoryBarrierCount = 1;
+  dependency.pImageMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(cmd, &dependency);
+}
+
+// The GPU copy of one Mesh, with the descriptor set that points the vertex shader at it.
+struct GpuMesh {
+  std::weak_ptr<const Mesh> source;  // detects a freed mesh whose address was reused
+  vk::Buffer vertices;
+  vk::Buffer indices;
+  std::uint32_t indexCount = 0;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+};
+
+// Offscreen colour + depth targets and the host buffer the colour is copied into.
+struct RenderTarget {
+  int width = 0;
+  int height = 0;
+  OutputFormat format = OutputFormat::Rgba8;
+  vk::Image2D color;
+  vk::Image2D depth;
+  vk::Buffer readback;
+};
+
+struct DrawItem {
+  std::uint32_t objectIndex;
+  const GpuMesh* mesh;
+  PipelineKey key;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  explicit Impl(const RendererOptions& options)
+      : context(
+            {options.validation, options.device, options.printDevice, options.onValidationMessage}),
+        pipelines(context) {
+    VkDevice device = context.device();
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = context.queueFamily();
+    VkCommandPool pool = VK_NULL_HANDLE;
+    FACET_VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+    commandPool = vk::CommandPool(device, pool);
+
+    VkCommandBufferAllocateInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    cmdInfo.commandPool = pool;
+    cmdInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    cmdInfo.commandBufferCount = 1;
+    FACET_VK_CHECK(vkAllocateCommandBuffers(device, &cmdInfo, &commandBuffer));
+
+    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence f = VK_NULL_HANDLE;
+    FACET_VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &f));
+    fence = vk::Fence(device, f);
+
+    frameBuffer = vk::Buffer(context, sizeof(gpu::FrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    frameSet = allocateSet(pipelines.frameSetLayout());
+  }
+
+  ~Impl() {
+    if (context.device() != VK_NULL_HANDLE) vkDeviceWaitIdle(context.device());
+  }
+
+  VkDescriptorSet allocateSet(VkDescriptorSetLayout layout) {
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      if (descriptorPools.empty() || attempt == 1) {
+        constexpr std::uint32_t kSetsPerPool = 64;
+        const VkDescriptorPoolSize sizes[] = {
+            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSetsPerPool},
+            {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kSetsPerPool}};
+        VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+        info.maxSets = kSetsPerPool;
+        info.poolSizeCount = 2;
+        info.pPoolSizes = sizes;
+        VkDescriptorPool pool = VK_NULL_HANDLE;
+        FACET_VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
+        descriptorPools.emplace_back(context.device(), pool);
+      }
+      VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+      info.descriptorPool = descriptorPools.back().get();
+      info.descriptorSetCount = 1;
+      info.pSetLayouts = &layout;
+      VkDescriptorSet set = VK_NULL_HANDLE;
+      const VkResult result = vkAllocateDescriptorSets(context.device(), &info, &set);
+      if (result == VK_SUCCESS) return set;
+      if (result != VK_ERROR_OUT_OF_POOL_MEMORY && result != VK_ERROR_FRAGMENTED_POOL)
+        FACET_VK_CHECK(result);
+    }
+    throw VulkanError("vkAllocateDescriptorSets failed on a fresh pool");
+  }
+
+  void writeStorage(VkDescriptorSet set, std::uint32_t binding, const vk::Buffer& buffer,
+                    VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) {
+    VkDescriptorBufferInfo info{buffer.get(), 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = set;
+    write.dstBinding = binding;
+    write.descriptorCount = 1;
+    write.descriptorType = type;
+    write.pBufferInfo = &info;
+    vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
+  }
+
+  const GpuMesh& upload(const std::shared_ptr<const Mesh>& mesh) {
+    auto found = meshes.find(mesh.get());
+    if (found != meshes.end() && !found->second.source.expired()) return found->second;
+    if (found != meshes.end()) {
+      vkFreeDescriptorSets(context.device(), poolOf(found->second.set), 1, &found->second.set);
+      meshes.erase(found);
+    }
+
+    if (mesh->normals.size() != mesh->positions.size())
+      throw InputError(
+          "<mesh>", "normals", std::to_string(mesh->normals.size()),
+          "expected one normal per position (" + std::to_string(mesh->positions.size()) + ")");
+    for (std::uint32_t index : mesh->indices)
+      if (index >= mesh->positions.size())
+        throw InputError(
+            "<mesh>", "indices", std::to_string(index),
+            "index past the last vertex (" + std::to_string(mesh->positions.size()) + " vertices)");
+    if (mesh->indices.size() % 3 != 0)
+      throw InputError("<mesh>", "indices", std::to_string(mesh->indices.size()),
+                       "count is not a multiple of 3");
+
+    GpuMesh gpu;
+    gpu.source = mesh;
+    std::vector<gpu::Vertex> vertices(mesh->positions.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      vertices[i] = {glm::vec4(mesh->positions[i], 1.0f), glm::vec4(mesh->normals[i], 0.0f)};
+    const VkDeviceSize vertexBytes =
+        std::max<VkDeviceSize>(vertices.size() * sizeof(gpu::Vertex), 32);
+    const VkDeviceSize indexBytes = std::max<VkDeviceSize>(mesh->indices.size() * 4, 4);
+    gpu.vertices = vk::Buffer(context, vertexBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    gpu.indices = vk::Buffer(context, indexBytes,
+                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    if (!vertices.empty())
+      gpu.vertices.write(vertices.data(), vertices.size() * sizeof(gpu::Vertex));
+    if (!mesh->indices.empty()) gpu.indices.write(mesh->indices.data(), mesh->indices.size() * 4);
+    gpu.indexCount = static_cast<std::uint32_t>(mesh->indices.size());
+    gpu.set = allocateSet(pipelines.meshSetLayout());
+    setPools[gpu.set] = descriptorPools.back().get();
+    writeStorage(gpu.set, 0, gpu.vertices);
+    writeStorage(gpu.set, 1, gpu.indices);
+    return meshes.emplace(mesh.get(), std::move(gpu)).first->second;
+  }
+
+  VkDescriptorPool poolOf(VkDescriptorSet set) {
+    auto it = setPools.find(set);
+    VkDescriptorPool pool = it->second;
+    setPools.erase(it);
+    return pool;
+  }
+
+  void ensureTarget(const RenderSettings& settings) {
+    if (target.width == settings.width && target.height == settings.height &&
+        target.format == settings.format && target.color.get() != VK_NULL_HANDLE)
+      return;
+    vkDeviceWaitIdle(context.device());
+    const auto w = static_cast<std::uint32_t>(settings.width);
+    const auto h = static_cast<std::uint32_t>(settings.height);
+    const VkFormat format = vulkanFormat(settings.format);
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &props);
+    constexpr VkFormatFeatureFlags needed =
+        VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT;
+    if ((props.optimalTilingFeatures & needed) != needed)
+      throw DeviceError(std::string("output format ") + toString(settings.format) +
+                        " cannot be rendered and blended on " + context.deviceName());
+    target = RenderTarget{};
+    target.width = settings.width;
+    target.height = settings.height;
+    target.format = settings.format;
+    target.color =
+        vk::Image2D(context, w, h, format,
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                    VK_IMAGE_ASPECT_COLOR_BIT);
+    target.depth =
+        vk::Image2D(context, w, h, VK_FORMAT_D32_SFLOAT,
+                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+    target.readback = vk::Buffer(context, VkDeviceSize{w} * h * bytesPerPixel(settings.format),
+                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  }
+
+  void ensureObjectCapacity(std::size_t count) {
+    const VkDeviceSize needed = std::max<std::size_t>(count, 1) * sizeof(gpu::ObjectData);
+    if (objectBuffer.get() != VK_NULL_HANDLE && objectBuffer.size() >= needed) return;
+    vkDeviceWaitIdle(context.device());
+    objectBuffer = vk::Buffer(context, std::max<VkDeviceSize>(needed, 2 * objectBuffer.size()),
+                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    writeStorage(frameSet, 0, frameBuffer, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
+    writeStorage(frameSet, 1, objectBuffer);
+  }
+
+  void checkSettings(const RenderSettings& settings) const {
+    const int limit = static_cast<int>(context.properties().limits.maxImageDimension2D);
+    if (settings.width < 1 || settings.width > limit)
+      throw InputError("<render settings>", "width", std::to_string(settings.width),
+                       "must be in [1, " + std::to_string(limit) + "] on " + context.deviceName());
+    if (settings.height < 1 || settings.height > limit)
+      throw InputError("<render settings>", "height", std::to_string(settings.height),
+                       "must be in [1, " + std::to_string(limit) + "] on " + context.deviceName());
+  }
+
+  FrameStats frame(const Scene& scene, const RenderSettings& settings, Image* out) {
+    checkSettings(settings);
+    validateScene(scene, "<scene>");
+    FrameStats stats;
+    ensureTarget(settings);
+    ensureObjectCapacity(scene.objects.size());
+
+    // Frame uniforms: projection and the lights in eye space.
+    const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
+    const glm::mat4 view = scene.camera.view();
+    gpu::FrameData frameData{};
+    frameData.projection = scene.camera.projectionZeroToOne(aspect);
+    frameData.globalAmbient = scene.globalAmbient;
+    std::uint32_t lightKinds = 0;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+      const Light& light = scene.lights[i];
+      const EyeSpaceLight eye = toEyeSpace(scene, light);
+      gpu::LightData& l = frameData.lights[i];
+      l.position = glm::vec4(eye.position);
+      l.ambient = light.ambient;
+      l.diffuse = light.diffuse;
+      l.specular = light.specular;
+      l.attenuation = glm::vec4(light.attenuation, 0.0f);
+      const double cutoff = glm::radians(static_cast<double>(light.spotCutoffDegrees));
+      l.spot = glm::vec4(glm::vec3(eye.spotDirection), static_cast<float>(std::cos(cutoff)));
+      l.spotParams = glm::vec4(light.spotExponent, 0.0f, 0.0f, 0.0f);
+      lightKinds |= lightKind(light) << (2 * i);
+    }
+    frameBuffer.write(&frameData, sizeof(frameData));
+
+    // Per-object data and the draw list: opaque in scene order, then translucent back to front.
+    std::vector<DrawItem> opaque;
+    std::vector<std::pair<float, DrawItem>> translucent;
+    auto* objects = static_cast<gpu::ObjectData*>(objectBuffer.mapped());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      const Object& object = scene.objects[i];
+      if (!object.mesh || object.mesh->indices.empty()) continue;
+      const glm::mat4 modelView = view * object.model;
+      gpu::ObjectData data{};
+      data.modelView = modelView;
+      data.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(modelView)));
+      data.front = toGpu(object.material);
+      data.back = toGpu(object.backMaterial.value_or(object.material));
+      objects[i] = data;
+
+      PipelineKey key;
+      key.method = static_cast<std::uint32_t>(scene.methodFor(object, settings.method));
+      key.lightCount = static_cast<std::uint32_t>(scene.lights.size());
+      key.lightKinds = lightKinds;
+      key.twoSided = object.twoSided ? 1u : 0u;
+      key.specular = (object.material.hasSpecular() || (object.twoSided && object.backMaterial &&
+                                                        object.backMaterial->hasSpecular()))
+                         ? 1u
+                         : 0u;
+      key.cullMode = vulkanCull(object.cull);
+      key.blend = object.material.translucent() ? 1u : 0u;
+      key.colorFormat = static_cast<std::uint32_t>(vulkanFormat(settings.format));
+      DrawItem item{static_cast<std::uint32_t>(i), &upload(object.mesh), key};
+      stats.triangles += item.mesh->indexCount / 3;
+      if (key.blend)
+        translucent.emplace_back((modelView * glm::vec4(0, 0, 0, 1)).z, item);
+      else
+        opaque.push_back(item);
+    }
+    std::stable_sort(translucent.begin(), translucent.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& entry : translucent) opaque.push_back(entry.second);
+    const std::vector<DrawItem>& draws = opaque;
+
+    // Pipelines for the variants this frame uses, built now if new.
+    std::vector<VkPipeline> drawPipelines(draws.size());
+    const auto compileStart = Clock::now();
+    for (std::size_t i = 0; i < draws.size(); ++i) {
+      bool created = false;
+      drawPipelines[i] = pipelines.get(draws[i].key, &created);
+      stats.pipelinesCreated += created ? 1 : 0;
+    }
+    stats.pipelineCreationMs = stats.pipelinesCreated ? msSince(compileStart) : 0.0;
+
+    record(scene, settings, draws, drawPipelines, out != nullptr);
+
+    const auto gpuStart = Clock::now();
+    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmdInfo.commandBuffer = commandBuffer;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmdInfo;
+    VkFence f = fence.get();
+    FACET_VK_CHECK(vkQueueSubmit2(context.queue(), 1, &submit, f));
+    FACET_VK_CHECK(vkWaitForFences(context.device(), 1, &f, VK_TRUE, UINT64_MAX));
+    FACET_VK_CHECK(vkResetFences(context.device(), 1, &f));
+    stats.gpuMs = msSince(gpuStart);
+
+    if (out != nullptr) {
+      const auto readStart = Clock::now();
+      out->width = settings.width;
+      out->height = settings.height;
+      out->format = settings.format;
+      const std::size_t values = static_cast<std::size_t>(settings.width) * settings.height * 4;
+      if (settings.format == OutputFormat::Rgba32F) {
+        out->bytes.clear();
+        out->floats.resize(values);
+        std::memcpy(out->floats.data(), target.readback.mapped(), values * sizeof(float));
+      } else {
+        out->floats.clear();
+        out->bytes.resize(values);
+        std::memcpy(out->bytes.data(), target.readback.mapped(), values);
+      }
+      stats.readbackMs = msSince(readStart);
+    }
+    last = stats;
+    return stats;
+  }
+
+  void record(const Scene& scene, const RenderSettings& settings,
+              const std::vector<DrawItem>& draws, const std::vector<VkPipeline>& drawPipelines,
+              bool readback) {
+    VkCommandBuffer cmd = commandBuffer;
+    FACET_VK_CHECK(vkResetCommandBuffer(cmd, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    FACET_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+
+    imageBarrier(cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
+                 VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    imageBarrier(
+        cmd, target.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
+        VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = target.color.view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {
+        {scene.background.r, scene.background.g, scene.background.b, scene.background.a}};
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = target.depth.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    const VkExtent2D extent{static_cast<std::uint32_t>(settings.width),
+                            static_cast<std::uint32_t>(settings.height)};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &rendering);
+
+    // Negative height: NDC +Y up lands at the top row, as in OpenGL (SHADING_MODEL.md spaces).
+    const VkViewport viewport{0.0f,
+                              static_cast<float>(settings.height),
+                              static_cast<float>(settings.width),
+                              -static_cast<float>(settings.height),
+                              0.0f,
+                              1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+
+    VkPipeline bound = VK_NULL_HANDLE;
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1,
+                            &frameSet, 0, nullptr);
+    for (std::size_t i = 0; i < draws.size(); ++i) {
+      const DrawItem& item = draws[i];
+      if (drawPipelines[i] != bound) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipelines[i]);
+        bound = drawPipelines[i];
+      }
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 1, 1,
+                              &item.mesh->set, 0, nullptr);
+      const gpu::DrawData push{item.objectIndex};
+      vkCmdPushConstants(cmd, pipelines.layout(),
+                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
+                         &push);
+      if (item.key.method == static_cast<std::uint32_t>(ShadingMethod::Flat)) {
+        // Flat pulls its whole triangle in the vertex shader: one invocation per corner.
+        vkCmdDraw(cmd, item.mesh->indexCount, 1, 0, 0);
+      } else {
+        vkCmdBindIndexBuffer(cmd, item.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, item.mesh->indexCount, 1, 0, 0, 0);
+      }
+    }
+    vkCmdEndRendering(cmd);
+
+    if (readback) {
+      imageBarrier(cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+      VkBufferImageCopy region{};
+      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      region.imageExtent = {extent.width, extent.height, 1};
+      vkCmdCopyImageToBuffer(cmd, target.color.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                             target.readback.get(), 1, &region);
+      VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+      toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+      toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+      toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+      toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+      VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+      dependency.memoryBarrierCount = 1;
+      dependency.pMemoryBarriers = &toHost;
+      vkCmdPipelineBarrier2(cmd, &dependency);
+    }
+    FACET_VK_CHECK(vkEndCommandBuffer(cmd));
+  }
+
+  vk::Context context;
+  PipelineLibrary pipelines;
+  vk::CommandPool commandPool;
+  VkCommandBuffer commandBuffer = VK_NULL_HANDLE;  // freed with the pool
+  vk::Fence fence;
+  std::vector<vk::DescriptorPool> descriptorPools;
+  std::unordered_map<VkDescriptorSet, VkDescriptorPool> setPools;
+  VkDescriptorSet frameSet = VK_NULL_HANDLE;
+  vk::Buffer frameBuffer;
+  vk::Buffer objectBuffer;
+  std::unordered_map<const Mesh*, GpuMesh> meshes;
+  RenderTarget target;
+  FrameStats last;
+};
+
+Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
+  Image image;
+  impl_->frame(scene, settings, &image);
+  return image;
+}
+
+FrameStats Renderer::renderOnly(const Scene& scene, const RenderSettings& settings) {
+  return impl_->frame(scene, settings, nullptr);
+}
+
+const FrameStats& Renderer::lastFrameStats() const {
+  return impl_->last;
+}
+std::string Renderer::deviceName() const {
+  return impl_->context.deviceName();
+}
+std::uint64_t Renderer::validationMessageCount() const {
+  return impl_->context.validationMessageCount();
+}
+int Renderer::cachedPipelineCount() const {
+  return impl_->pipelines.size();
+}
+int Renderer::maxImageDimension() const {
+  return static_cast<int>(impl_->context.properties().limits.maxImageDimension2D);
+}
+
+}  // namespace facet

@@ -1,0 +1,61 @@
+// The Vulkan instance, the chosen physical device, the logical device and its one queue.
+// Knows nothing of scenes. Created once per Renderer.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <vulkan/vulkan.h>
+
+namespace facet::vk {
+
+struct ContextOptions {
+  bool validation = false;  // Khronos validation layer, core + synchronization
+  std::string device;       // index or name substring; empty: FACET_DEVICE, else lavapipe
+  bool printDevice = false;
+  std::function<void(const std::string&)> onValidationMessage;
+};
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& options);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+  Context(Context&&) = delete;
+  Context& operator=(Context&&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physicalDevice() const { return physicalDevice_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  std::uint32_t queueFamily() const { return queueFamily_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  std::string deviceName() const { return properties_.deviceName; }
+  std::uint64_t validationMessageCount() const { return validationMessages_.load(); }
+
+  // A memory type index with all of `required` (and `preferred` too where one exists).
+  std::uint32_t findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required,
+                               VkMemoryPropertyFlags preferred = 0) const;
+
+ private:
+  static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(
+      VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
+      const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
+  void pickPhysicalDevice(const std::string& selection);
+
+  ContextOptions options_;
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  std::uint32_t queueFamily_ = 0;
+  std::atomic<std::uint64_t> validationMessages_{0};
+};
+
+}  // namespace facet::vk

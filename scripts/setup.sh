@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Facet builds and runs with, only those that are missing, so a
+# second run costs a second. Nothing is downloaded except these packages.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ pkg-config              # build
+  mesa-vulkan-drivers libvulkan-dev             # lavapipe (Vulkan on the CPU) and the loader
+  vulkan-validationlayers                       # Khronos validation layer: tests run with it
+  glslang-tools glslang-dev spirv-tools         # GLSL -> SPIR-V, spirv-val
+  libglm-dev nlohmann-json3-dev                 # maths, scene files
+  libglfw3-dev libtinygltf-dev                  # windowed demo, glTF
+  libopenimageio-dev                            # image output
+  libgtest-dev                                  # test suite
+  xvfb                                          # window tests on a machine without a display
+  python3                                       # benchmark driver
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+if [[ $(id -u) -eq 0 ]]; then
+  sudo=()
+elif command -v sudo >/dev/null; then
+  sudo=(sudo)
+else
+  echo "setup: need root (or sudo) to install: ${missing[*]}" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -qq
+"${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(oracle)
+
+# Tests that need no Vulkan device: geometry, scene files, the oracle itself.
+file(GLOB FACET_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
+add_executable(facet_unit_tests ${FACET_UNIT_TESTS})
+target_link_libraries(facet_unit_tests PRIVATE facet::engine facet_oracle facet_warnings
+                                               GTest::gtest GTest::gtest_main)
+target_compile_definitions(facet_unit_tests PRIVATE
+  FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(facet_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Tests that render on the Vulkan device (lavapipe by default) with validation on, and compare
+# against the CPU reference or the analytic ray cast.
+file(GLOB FACET_GPU_TESTS CONFIGURE_DEPENDS gpu/*.cpp)
+add_executable(facet_gpu_tests ${FACET_GPU_TESTS} support/gpu_test.cpp support/image_compare.cpp)
+target_include_directories(facet_gpu_tests PRIVATE support)
+target_link_libraries(facet_gpu_tests PRIVATE facet::engine facet_oracle facet_warnings
+                                              GTest::gtest GTest::gtest_main)
+target_compile_definitions(facet_gpu_tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(facet_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
+
+# The command-line tool: exit codes and messages for bad input.
+add_subdirectory(cli)

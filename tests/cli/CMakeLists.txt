@@ -1,0 +1,25 @@
+# The command-line tool as a user meets it: exit codes, and messages that name the file, the field
+# and the value.
+set(expect "${CMAKE_CURRENT_SOURCE_DIR}/expect.sh")
+set(facet_cli $<TARGET_FILE:facet>)
+
+function(facet_cli_test name code pattern)
+  add_test(NAME cli.${name} COMMAND "${expect}" ${code} "${pattern}" -- ${facet_cli} ${ARGN})
+endfunction()
+
+facet_cli_test(Help 0 "usage: facet" --help)
+facet_cli_test(RendersTheDefaultScene 0 "cli-default\\.png" --validation -s 96x48
+               -o ${CMAKE_CURRENT_BINARY_DIR}/cli-default.png)
+facet_cli_test(RendersASceneFile 0 "lecture_sphere\\.png" --validation -s 64x64 -m gouraud
+               -o ${CMAKE_CURRENT_BINARY_DIR}/lecture_sphere.png
+               ${PROJECT_SOURCE_DIR}/scenes/lecture_sphere.json)
+facet_cli_test(MissingSceneFileNamesIt 2 "no-such-scene\\.json" no-such-scene.json)
+facet_cli_test(BadFieldNamesFileFieldAndValue 2
+               "bad_attenuation\\.json: lights\\[0\\]\\.attenuation = "
+               ${CMAKE_CURRENT_SOURCE_DIR}/bad_attenuation.json)
+facet_cli_test(UnknownMethod 2 "--method = wireframe" --method wireframe)
+facet_cli_test(BadSize 2 "--size = 12" --size 12)
+facet_cli_test(ZeroSize 2 "width = 0" --size 0x10)
+facet_cli_test(UnknownOption 2 "--frobnicate" --frobnicate)
+facet_cli_test(UnwritableOutput 2 "/nonexistent-dir/x\\.png" -s 16x16 -o /nonexistent-dir/x.png)
+facet_cli_test(UnknownDevice 1 "no device name contains" --device "no such gpu")

@@ -1,0 +1,49 @@
+// The shading equation of docs SHADING_MODEL.md, written once more, in double precision and
+// independently of the GLSL: the per-point lighting that the reference rasterizer and the ray
+// caster both evaluate, exposed on its own so that unit tests can check hand-computed values.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "facet/scene.hpp"
+
+namespace facet::oracle {
+
+// Thresholds for the cases where the algebra is undefined; the shaders use the same numbers.
+inline constexpr double kZeroNormalSquared = 1e-12;    // dot(N, N) below: the normal is zero-length
+inline constexpr double kLightAtPointDistance = 1e-6;  // d below: the light sits at the point
+inline constexpr double kZeroHalfVectorSquared = 1e-12;  // dot(L+V, L+V) below: H undefined
+
+// A light carried to eye space. `light` points into the Scene it came from (for its colours,
+// attenuation and cone), so an EyeLight lives no longer than that Scene.
+struct EyeLight {
+  glm::dvec4 position;       // homogeneous; w = 0 for a directional light
+  glm::dvec3 spotDirection;  // unit (or zero when the given direction was zero)
+  const facet::Light* light;
+};
+
+// Every light of the scene in eye space, in scene order:
+//  World  - View * position (w kept), spot direction by the upper 3x3 of View;
+//  Camera - as given;
+//  Node   - View * objects[node].model * position, spot direction by the upper 3x3 of that.
+// The spot direction is normalised after the transform. Throws std::invalid_argument for a Node
+// light whose node index is not an object of the scene (validateScene rejects such scenes).
+std::vector<EyeLight> eyeSpaceLights(const facet::Scene& scene);
+
+// The equation at eye-space point P with normal N (need not be unit; a zero or near-zero normal,
+// dot(N,N) < 1e-12, gives ambient and emission only). Returns rgb clamped to [0, 1] and a = k_d.a.
+// Never returns NaN or Inf, whatever the input (non-finite intermediate values, possible only
+// for inputs that validateScene rejects, end as 0 or 1).
+//
+// Readings of the contract worth stating:
+//  - spot cones apply to point lights only (w != 0); a directional light has spot = 1, as
+//    facet::Light::spot() has it;
+//  - a point light's position is xyz / w (w = 1 after validation);
+//  - V = normalize(-P) falls back to +Z when P is the eye itself (never a rendered fragment:
+//    the near plane clips it).
+glm::dvec4 shade(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
+                 const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient);
+
+}  // namespace facet::oracle

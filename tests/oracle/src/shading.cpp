@@ -1,0 +1,143 @@
+#include "facet_oracle/shading.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "facet_oracle/transforms.hpp"
+
+namespace facet::oracle {
+
+namespace {
+
+glm::dvec3 rgb(const glm::vec4& c) {
+  return glm::dvec3(toDouble(c));
+}
+
+glm::dvec3 normalizedOrZero(const glm::dvec3& v) {
+  const double len2 = glm::dot(v, v);
+  // `> 0` and finite: a NaN or overflowing vector becomes zero instead of spreading.
+  return (len2 > 0.0 && std::isfinite(len2)) ? v / std::sqrt(len2) : glm::dvec3(0.0);
+}
+
+// x^e with the contract's conventions: x^0 = 1 (also for x = 0), a base <= 0 with e > 0 gives 0.
+double powClamped(double base, double exponent) {
+  if (exponent == 0.0) return 1.0;
+  if (!(base > 0.0)) return 0.0;
+  return std::pow(base, exponent);
+}
+
+// 1 / (a + b d + c d^2). A denominator that is not positive (all-zero coefficients, or a = 0 with
+// the light at the point) is out of contract; a huge finite factor keeps 0 * att = 0 and lets the
+// final clamp saturate what is lit.
+double attenuation(const facet::Light& light, double d) {
+  constexpr double kMaxAttenuation = 1e30;
+  const glm::dvec3 k = toDouble(light.attenuation);
+  const double denominator = k.x + k.y * d + k.z * d * d;
+  return denominator > 1.0 / kMaxAttenuation ? 1.0 / denominator : kMaxAttenuation;
+}
+
+double spotFactor(const facet::Light& light, const glm::dvec3& L, const glm::dvec3& s) {
+  const double cutoff = static_cast<double>(light.spotCutoffDegrees);
+  if (cutoff == 180.0) return 1.0;
+  const double cosine = glm::dot(-L, s);
+  if (!(cosine >= std::cos(cutoff * std::numbers::pi / 180.0))) return 0.0;
+  return powClamped(std::max(cosine, 0.0), static_cast<double>(light.spotExponent));
+}
+
+double clampChannel(double v) {
+  return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+}  // NaN -> 0
+
+}  // namespace
+
+std::vector<EyeLight> eyeSpaceLights(const facet::Scene& scene) {
+  const glm::dmat4 view = viewMatrix(scene.camera);
+  std::vector<EyeLight> out;
+  out.reserve(scene.lights.size());
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const facet::Light& light = scene.lights[i];
+    glm::dmat4 frame(1.0);  // attachment frame -> eye
+    switch (light.attachment) {
+      case facet::LightAttachment::World:
+        frame = view;
+        break;
+      case facet::LightAttachment::Camera:
+        break;
+      case facet::LightAttachment::Node:
+        if (light.node < 0 || static_cast<std::size_t>(light.node) >= scene.objects.size()) {
+          throw std::invalid_argument("lights[" + std::to_string(i) + "].node = " +
+                                      std::to_string(light.node) + ": not an object index");
+        }
+        frame = view * toDouble(scene.objects[static_cast<std::size_t>(light.node)].model);
+        break;
+    }
+    // Homogeneous: a directional light (w = 0) is only rotated, a point light also moved.
+    const glm::dvec4 position = frame * toDouble(light.position);
+    const glm::dvec3 spot = normalizedOrZero(glm::dmat3(frame) * toDouble(light.spotDirection));
+    out.push_back({position, spot, &light});
+  }
+  return out;
+}
+
+glm::dvec4 shade(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
+                 const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
+  const glm::dvec3 ka = rgb(m.ambient);
+  const glm::dvec3 kd = rgb(m.diffuse);
+  const glm::dvec3 ks = rgb(m.specular);
+  const double shininess = static_cast<double>(m.shininess);
+
+  glm::dvec3 color = rgb(m.emission) + ka * glm::dvec3(globalAmbient);
+
+  const double nn = glm::dot(N, N);
+  const bool hasNormal = nn >= kZeroNormalSquared;  // false for NaN as well
+  const glm::dvec3 n = hasNormal ? N / std::sqrt(nn) : glm::dvec3(0.0);
+  glm::dvec3 V = normalizedOrZero(-P);
+  if (V == glm::dvec3(0.0)) V = glm::dvec3(0.0, 0.0, 1.0);
+
+  for (const EyeLight& eyeLight : lights) {
+    const facet::Light& light = *eyeLight.light;
+    const glm::dvec3 ambientTerm = ka * rgb(light.ambient);
+    glm::dvec3 L(0.0);
+    double att = 1.0;
+    double spot = 1.0;
+    if (eyeLight.position.w == 0.0) {
+      L = normalizedOrZero(glm::dvec3(eyeLight.position));
+    } else {
+      const glm::dvec3 toLight = glm::dvec3(eyeLight.position) / eyeLight.position.w - P;
+      const double d = glm::length(toLight);
+      att = attenuation(light, d);
+      if (!(d >= kLightAtPointDistance)) {
+        // L undefined: the light gives its ambient term only, unattenuated (at d = 0 the
+        // attenuation 1 / a may be infinite when a = 0), and no cone.
+        color += ambientTerm;
+        continue;
+      }
+      L = toLight / d;
+      spot = spotFactor(light, L, eyeLight.spotDirection);
+    }
+
+    double diffuse = 0.0;
+    double specular = 0.0;
+    if (hasNormal) {
+      const double nl = glm::dot(L, n);
+      diffuse = std::max(nl, 0.0);
+      const glm::dvec3 h = L + V;
+      const double hh = glm::dot(h, h);
+      if (nl > 0.0 && hh >= kZeroHalfVectorSquared) {
+        specular = powClamped(std::max(glm::dot(n, h / std::sqrt(hh)), 0.0), shininess);
+      }
+    }
+    color +=
+        att * spot *
+        (ambientTerm + diffuse * kd * rgb(light.diffuse) + specular * ks * rgb(light.specular));
+  }
+
+  // Alpha is k_d.a; clamping it changes nothing for a validated material and keeps an invalid
+  // one from producing a non-finite or out-of-range value.
+  return {clampChannel(color.r), clampChannel(color.g), clampChannel(color.b),
+          clampChannel(static_cast<double>(m.diffuse.a))};
+}
+
+}  // namespace facet::oracle

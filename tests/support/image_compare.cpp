@@ -1,0 +1,133 @@
+#include "image_compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace facet::test {
+namespace {
+
+double expectedChannel(const oracle::ReferenceImage& ref, std::size_t pixelIndex, int c,
+                       OutputFormat format) {
+  if (format == OutputFormat::Rgba32F) return ref.color[pixelIndex][c];
+  return ref.rgba8[pixelIndex * 4 + static_cast<std::size_t>(c)] / 255.0;
+}
+
+}  // namespace
+
+std::string Comparison::summary() const {
+  std::ostringstream out;
+  out << "interior " << interiorPixels << " px: " << interiorOverClose << " over 2/255, "
+      << interiorOverMax << " over 8/255, max " << interiorMaxDiff << "/255, mean "
+      << interiorMeanDiff << "/255; edges " << edgePixels << " px: " << edgeOverMax
+      << " over 8/255";
+  return out.str();
+}
+
+Comparison compare(const Image& actual, const oracle::ReferenceImage& expected) {
+  Comparison result;
+  double sum = 0.0;
+  for (int y = 0; y < actual.height; ++y) {
+    for (int x = 0; x < actual.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * actual.width + x;
+      double diff = 0.0;
+      for (int c = 0; c < 4; ++c)
+        diff = std::max(diff, std::abs(actual.channel(x, y, c) -
+                                       expectedChannel(expected, i, c, actual.format)) *
+                                  255.0);
+      if (expected.nearEdge[i]) {
+        ++result.edgePixels;
+        if (diff > 8.0) ++result.edgeOverMax;
+      } else {
+        ++result.interiorPixels;
+        sum += diff;
+        result.interiorMaxDiff = std::max(result.interiorMaxDiff, diff);
+        if (diff > 2.0) ++result.interiorOverClose;
+        if (diff > 8.0) ++result.interiorOverMax;
+      }
+    }
+  }
+  if (result.interiorPixels > 0)
+    result.interiorMeanDiff = sum / static_cast<double>(result.interiorPixels);
+  return result;
+}
+
+std::string currentTestName() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "test";
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+  return name;
+}
+
+std::string writeFailureImages(const std::string& name, const Image& actual,
+                               const oracle::ReferenceImage& expected) {
+  const std::filesystem::path dir = "test-failures";
+  std::filesystem::create_directories(dir);
+  Image expectedImage;
+  expectedImage.width = actual.width;
+  expectedImage.height = actual.height;
+  Image diffImage = expectedImage;
+  const std::size_t pixels = static_cast<std::size_t>(actual.width) * actual.height;
+  expectedImage.bytes.resize(pixels * 4);
+  diffImage.bytes.resize(pixels * 4);
+  Image actual8 = actual;
+  if (actual.format == OutputFormat::Rgba32F) {
+    actual8.format = OutputFormat::Rgba8;
+    actual8.bytes.resize(pixels * 4);
+    actual8.floats.clear();
+  }
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const int x = static_cast<int>(i % static_cast<std::size_t>(actual.width));
+    const int y = static_cast<int>(i / static_cast<std::size_t>(actual.width));
+    double diff = 0.0;
+    for (int c = 0; c < 4; ++c) {
+      const double e = expectedChannel(expected, i, c, actual.format);
+      const double a = actual.channel(x, y, c);
+      diff = std::max(diff, std::abs(a - e) * 255.0);
+      expectedImage.bytes[i * 4 + c] =
+          static_cast<std::uint8_t>(std::lround(std::clamp(e, 0.0, 1.0) * 255.0));
+      actual8.bytes[i * 4 + c] =
+          static_cast<std::uint8_t>(std::lround(std::clamp(a, 0.0, 1.0) * 255.0));
+    }
+    // Diff: grey level = 16x the difference; red where an interior pixel exceeds 2/255, blue
+    // tint on pixels next to edges.
+    const auto level = static_cast<std::uint8_t>(std::min(255.0, diff * 16.0));
+    const bool edge = expected.nearEdge[i] != 0;
+    diffImage.bytes[i * 4 + 0] = (!edge && diff > 2.0) ? 255 : level;
+    diffImage.bytes[i * 4 + 1] = (!edge && diff > 2.0) ? 0 : level;
+    diffImage.bytes[i * 4 + 2] = edge ? std::max<std::uint8_t>(level, 64) : level;
+    diffImage.bytes[i * 4 + 3] = 255;
+  }
+  const std::string base = (dir / name).string();
+  writeImage(base + "-actual.png", actual8);
+  writeImage(base + "-expected.png", expectedImage);
+  writeImage(base + "-diff.png", diffImage);
+  return std::filesystem::absolute(base + "-{actual,expected,diff}.png").string();
+}
+
+::testing::AssertionResult matchesReference(const Image& actual,
+                                            const oracle::ReferenceImage& expected,
+                                            const Tolerance& tolerance) {
+  if (actual.width != expected.width || actual.height != expected.height)
+    return ::testing::AssertionFailure() << "size differs";
+  const Comparison c = compare(actual, expected);
+  const bool interiorOk =
+      c.interiorPixels > 0 &&
+      static_cast<double>(c.interiorPixels - c.interiorOverClose) >=
+          tolerance.interiorShareClose * static_cast<double>(c.interiorPixels) &&
+      c.interiorMaxDiff <= tolerance.interiorMax;
+  const bool edgeOk = static_cast<double>(c.edgeOverMax) <=
+                      tolerance.edgeShareOver * static_cast<double>(c.edgePixels);
+  if (interiorOk && edgeOk) return ::testing::AssertionSuccess() << c.summary();
+  return ::testing::AssertionFailure()
+         << c.summary() << "; images: " << writeFailureImages(currentTestName(), actual, expected);
+}
+
+Rgba8 pixel(const Image& image, int x, int y) {
+  auto v = [&](int c) { return static_cast<int>(std::lround(image.channel(x, y, c) * 255.0)); };
+  return {v(0), v(1), v(2), v(3)};
+}
+
+}  // namespace facet::test
