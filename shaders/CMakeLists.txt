@@ -1,5 +1,5 @@
 # GLSL -> SPIR-V at build time (glslang), validated (spirv-val), embedded as C arrays.
-set(FACET_SHADERS facet.vert facet.frag)
+set(FACET_SHADERS facet.vert facet.frag flat.geom)
 set(FACET_SHADER_HEADERS)
 foreach(shader IN LISTS FACET_SHADERS)
   string(REPLACE "." "_" symbol "${shader}")

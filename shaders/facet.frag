@@ -5,12 +5,12 @@
 
 #include "lighting.glsl"
 
-layout(location = 0) in vec4 smoothFront;
-layout(location = 1) in vec4 smoothBack;
+// Two smooth slots shared by the methods (lavapipe interpolates every declared input, so fewer
+// is faster): Gouraud's front and back colours, or Phong's eye-space position and normal.
+layout(location = 0) in vec4 smooth0;  // Gouraud: front colour. Phong: position (xyz)
+layout(location = 1) in vec4 smooth1;  // Gouraud: back colour.  Phong: normal (xyz)
 layout(location = 2) flat in vec4 flatFront;
 layout(location = 3) flat in vec4 flatBack;
-layout(location = 4) in vec3 eyePosition;
-layout(location = 5) in vec3 eyeNormal;
 
 layout(location = 0) out vec4 outColor;
 
@@ -19,10 +19,9 @@ void main() {
   if (METHOD == METHOD_FLAT) {
     outColor = back ? flatBack : flatFront;
   } else if (METHOD == METHOD_GOURAUD) {
-    outColor = back ? smoothBack : smoothFront;
+    outColor = back ? smooth1 : smooth0;
   } else {
-    ObjectData object = objects[draw.objectIndex];
-    outColor = back ? shade(eyePosition, -eyeNormal, object.back)
-                    : shade(eyePosition, eyeNormal, object.front);
+    outColor = back ? shade(smooth0.xyz, -smooth1.xyz, object.back)
+                    : shade(smooth0.xyz, smooth1.xyz, object.front);
   }
 }

@@ -17,16 +17,16 @@ layout(std430, set = 1, binding = 1) readonly buffer IndexBuffer {
   uint indices[];
 };
 
-layout(location = 0) out vec4 smoothFront;   // Gouraud
-layout(location = 1) out vec4 smoothBack;    // Gouraud, two-sided
+layout(location = 0) out vec4 smooth0;  // Gouraud: front colour. Phong: eye-space position
+layout(location = 1) out vec4 smooth1;  // Gouraud: back colour.  Phong: eye-space normal
 layout(location = 2) flat out vec4 flatFront;  // flat
 layout(location = 3) flat out vec4 flatBack;   // flat, two-sided
-layout(location = 4) out vec3 eyePosition;   // Phong
-layout(location = 5) out vec3 eyeNormal;     // Phong
 
 void main() {
-  ObjectData object = objects[draw.objectIndex];
-  if (METHOD == METHOD_FLAT) {
+    if (METHOD == METHOD_FLAT && FLAT_IN_GEOMETRY_STAGE) {
+    smooth0 = object.modelView * vertices[gl_VertexIndex].position;  // to flat.geom
+    gl_Position = frame.projection * smooth0;
+  } else if (METHOD == METHOD_FLAT) {
     uint corner = uint(gl_VertexIndex);
     uint first = corner - corner % 3u;
     vec3 p0 = (object.modelView * vertices[indices[first]].position).xyz;
@@ -48,11 +48,11 @@ void main() {
     vec3 p = (object.modelView * v.position).xyz;
     vec3 n = mat3(object.normalMatrix) * v.normal.xyz;
     if (METHOD == METHOD_GOURAUD) {
-      smoothFront = shade(p, n, object.front);
-      smoothBack = TWO_SIDED ? shade(p, -n, object.back) : smoothFront;
+      smooth0 = shade(p, n, object.front);
+      smooth1 = TWO_SIDED ? shade(p, -n, object.back) : smooth0;
     } else {
-      eyePosition = p;
-      eyeNormal = n;
+      smooth0 = vec4(p, 1.0);
+      smooth1 = vec4(n, 0.0);
     }
     gl_Position = frame.projection * vec4(p, 1.0);
   }

@@ -19,6 +19,12 @@ layout(constant_id = 2) const uint LIGHT_KINDS = 1u;
 layout(constant_id = 3) const bool TWO_SIDED = false;
 // False when no material drawn by this pipeline has a specular term: the specular path is gone.
 layout(constant_id = 4) const bool SPECULAR = true;
+// Flat only: the triangle is assembled by the geometry stage (flat.geom) instead of being pulled
+// by the vertex shader. An alternative kept for measurement (docs/BENCHMARKS.md).
+layout(constant_id = 5) const bool FLAT_IN_GEOMETRY_STAGE = false;
+// One bit per light: set when its attenuation is not (1, 0, 0), so that a plain light skips the
+// distance and the division.
+layout(constant_id = 6) const uint LIGHT_ATTENUATED = 0u;
 
 const uint MAX_LIGHTS = 16u;
 const float ZERO_LENGTH2 = 1e-12;  // |N|^2 and |L + V|^2 below this are treated as zero
@@ -56,22 +62,23 @@ struct ObjectData {
   MaterialData back;
 };
 
-layout(std430, set = 0, binding = 1) readonly buffer ObjectBuffer {
-  ObjectData objects[];
+// The drawn object: a dynamic uniform buffer, one aligned slot per object, selected by the
+// dynamic offset of each draw. Uniform (not storage) so that lavapipe loads it once per draw
+// instead of gathering it per fragment lane.
+layout(std140, set = 0, binding = 1) uniform ObjectBlock {
+  ObjectData object;
 };
 
-layout(push_constant) uniform DrawData {
-  uint objectIndex;
-} draw;
-
-// x^e with x^0 = 1 (also for x = 0) and a non-positive base giving 0.
+// x^e with x^0 = 1 (also for x = 0), a non-positive base giving 0, and the base clamped to 1 so
+// that a cosine rounded to 1 + 1 ulp cannot overflow under a large exponent. Written with
+// selects, not branches: lavapipe runs 8 fragments in lock-step and a branch costs both paths.
 float definedPow(float x, float e) {
-  if (e == 0.0) return 1.0;
-  if (x <= 0.0) return 0.0;
-  return pow(x, e);
+  float p = pow(clamp(x, 1e-30, 1.0), e);
+  return e == 0.0 ? 1.0 : (x > 0.0 ? p : 0.0);
 }
 
 uint lightKind(uint i) { return (LIGHT_KINDS >> (2u * i)) & 3u; }
+bool lightAttenuated(uint i) { return ((LIGHT_ATTENUATED >> i) & 1u) != 0u; }
 
 // P: eye-space point. rawN: the normal, any length (zero allowed). Returns rgb clamped, a = kd.a.
 vec4 shade(vec3 P, vec3 rawN, MaterialData m) {
@@ -79,53 +86,49 @@ vec4 shade(vec3 P, vec3 rawN, MaterialData m) {
 
   float n2 = dot(rawN, rawN);
   bool hasNormal = n2 >= ZERO_LENGTH2;
-  vec3 N = hasNormal ? rawN * inversesqrt(n2) : vec3(0.0);
+  vec3 N = rawN * inversesqrt(max(n2, ZERO_LENGTH2));
   float p2 = dot(P, P);
-  vec3 V = p2 > 0.0 ? -P * inversesqrt(p2) : vec3(0.0, 0.0, 1.0);
+  vec3 V = p2 > 0.0 ? -P * inversesqrt(max(p2, 1e-30)) : vec3(0.0, 0.0, 1.0);
 
   for (uint i = 0u; i < LIGHT_COUNT; ++i) {
     uint kind = lightKind(i);
-    vec4 lightPos = frame.lights[i].position;
     vec3 L;
     float att = 1.0;
     float spot = 1.0;
     bool atPoint = false;
     if (kind == LIGHT_DIRECTIONAL) {
-      L = normalize(lightPos.xyz);  // non-zero: checked when the scene is loaded
+      L = frame.lights[i].position.xyz;  // unit: normalised on the CPU in double precision
     } else {
-      vec3 toLight = lightPos.xyz - P;
-      float d = length(toLight);
-      atPoint = d < LIGHT_AT_POINT;
-      vec3 abc = frame.lights[i].attenuation.xyz;
-      att = 1.0 / max(abc.x + abc.y * d + abc.z * d * d, MIN_DENOMINATOR);
-      L = atPoint ? vec3(0.0) : toLight / d;
-      if (kind == LIGHT_SPOT && !atPoint) {
+      vec3 toLight = frame.lights[i].position.xyz - P;
+      float d2 = dot(toLight, toLight);
+      atPoint = d2 < LIGHT_AT_POINT * LIGHT_AT_POINT;
+      float invD = inversesqrt(max(d2, 1e-30));
+      L = toLight * invD;
+      if (lightAttenuated(i)) {
+        float d = d2 * invD;
+        vec3 abc = frame.lights[i].attenuation.xyz;
+        att = 1.0 / max(abc.x + d * (abc.y + abc.z * d), MIN_DENOMINATOR);
+      }
+      if (kind == LIGHT_SPOT) {
         float c = dot(-L, frame.lights[i].spot.xyz);
-        spot = c >= frame.lights[i].spot.w ? definedPow(max(c, 0.0), frame.lights[i].spotParams.x)
-                                           : 0.0;
+        spot = c >= frame.lights[i].spot.w ? definedPow(c, frame.lights[i].spotParams.x) : 0.0;
       }
     }
 
     vec3 ambient = m.ambient.rgb * frame.lights[i].ambient.rgb;
-    if (atPoint) {
-      // L is undefined: the light gives its ambient term only, unattenuated.
-      color += ambient;
-      continue;
+    float ln = dot(L, N);
+    vec3 term = ambient + (hasNormal ? max(ln, 0.0) : 0.0) * m.diffuse.rgb *
+                              frame.lights[i].diffuse.rgb;
+    if (SPECULAR) {
+      vec3 h = L + V;
+      float h2 = dot(h, h);
+      float nh = dot(N, h * inversesqrt(max(h2, ZERO_LENGTH2)));
+      float highlight = definedPow(nh, m.params.x);
+      bool lit = hasNormal && ln > 0.0 && h2 >= ZERO_LENGTH2;
+      term += (lit ? highlight : 0.0) * m.specular.rgb * frame.lights[i].specular.rgb;
     }
-    vec3 term = ambient;
-    if (hasNormal) {
-      float ln = dot(L, N);
-      term += max(ln, 0.0) * m.diffuse.rgb * frame.lights[i].diffuse.rgb;
-      if (SPECULAR && ln > 0.0) {
-        vec3 h = L + V;
-        float h2 = dot(h, h);
-        if (h2 >= ZERO_LENGTH2) {
-          float nh = max(dot(N, h * inversesqrt(h2)), 0.0);
-          term += definedPow(nh, m.params.x) * m.specular.rgb * frame.lights[i].specular.rgb;
-        }
-      }
-    }
-    color += att * spot * term;
+    // A light at the point (L undefined) gives its ambient term only, unattenuated.
+    color += atPoint ? ambient : att * spot * term;
   }
   return vec4(clamp(color, 0.0, 1.0), m.diffuse.a);
 }

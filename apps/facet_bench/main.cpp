@@ -65,6 +65,7 @@ int run(int argc, char** argv) {
   int frames = 30;
   int repeats = 5;
   std::string device;
+  facet::FlatStrategy flatStrategy = facet::FlatStrategy::VertexPulling;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto next = [&]() -> std::string {
@@ -83,12 +84,20 @@ int run(int argc, char** argv) {
       frames = std::stoi(next());
     } else if (arg == "--repeats") {
       repeats = std::stoi(next());
+    } else if (arg == "--flat") {
+      const std::string strategy = next();
+      if (strategy == "pull")
+        flatStrategy = facet::FlatStrategy::VertexPulling;
+      else if (strategy == "geometry")
+        flatStrategy = facet::FlatStrategy::GeometryStage;
+      else
+        throw facet::InputError("<command line>", "--flat", strategy, "expected pull or geometry");
     } else if (arg == "--device") {
       device = next();
     } else if (arg == "-h" || arg == "--help") {
       std::puts(
           "usage: facet_bench [--sizes 512,1024] [--methods flat,gouraud,phong] [--seg 64]"
-          " [--frames 30] [--repeats 5] [--device SEL]");
+          " [--frames 30] [--repeats 5] [--flat pull|geometry] [--device SEL]");
       return 0;
     } else {
       throw facet::InputError("<command line>", arg, arg, "unknown option");
@@ -109,6 +118,7 @@ int run(int argc, char** argv) {
     for (int size : sizes) {
       facet::RendererOptions options;
       options.device = device;
+      options.flatStrategy = flatStrategy;
       // A fresh renderer per configuration, so the first frame pays for its pipeline.
       const auto createStart = Clock::now();
       facet::Renderer renderer(options);
@@ -136,10 +146,12 @@ int run(int argc, char** argv) {
                            frames);
       }
       std::printf(
-          "{\"renderer\":\"facet\",\"device\":\"%s\",\"method\":\"%s\",\"size\":%d,"
+          "{\"renderer\":\"facet\",\"device\":\"%s\",\"method\":\"%s\",\"flat\":\"%s\","
+          "\"size\":%d,"
           "\"triangles\":%llu,\"draw_ms\":%.3f,\"draw_readback_ms\":%.3f,\"first_frame_ms\":%.1f,"
           "\"pipeline_ms\":%.1f,\"renderer_create_ms\":%.1f,\"frames\":%d,\"repeats\":%d}\n",
-          renderer.deviceName().c_str(), name.c_str(), size,
+          renderer.deviceName().c_str(), name.c_str(),
+          flatStrategy == facet::FlatStrategy::GeometryStage ? "geometry" : "pull", size,
           static_cast<unsigned long long>(renderer.lastFrameStats().triangles), median(drawRuns),
           median(fullRuns), firstMs, pipelineMs, createMs, frames, repeats);
       std::fflush(stdout);

@@ -37,7 +37,7 @@ struct FrameData {  // std140 uniform block
 };
 static_assert(sizeof(FrameData) == 64 + 16 + 112 * kMaxLights);
 
-struct ObjectData {  // std430 storage buffer element
+struct ObjectData {  // std140 dynamic uniform buffer, one aligned slot per object
   glm::mat4 modelView;
   glm::mat4 normalMatrix;
   MaterialData front;
@@ -50,9 +50,5 @@ struct Vertex {
   glm::vec4 normal;
 };
 static_assert(sizeof(Vertex) == 32);
-
-struct DrawData {  // push constant
-  std::uint32_t objectIndex;
-};
 
 }  // namespace facet::gpu

@@ -20,12 +20,14 @@ struct PipelineKey {
   std::uint32_t cullMode = 0;     // VkCullModeFlags
   std::uint32_t blend = 0;        // translucent: blending on, depth write off
   std::uint32_t colorFormat = 0;  // VkFormat
+  std::uint32_t flatInGeometryStage = 0;  // spec constant 5; adds flat.geom to the pipeline
+  std::uint32_t lightAttenuated = 0;      // spec constant 6: bit i when light i attenuates
 
   bool operator==(const PipelineKey& other) const {
     return std::memcmp(this, &other, sizeof(PipelineKey)) == 0;
   }
 };
-static_assert(sizeof(PipelineKey) == 8 * sizeof(std::uint32_t), "PipelineKey must not pad");
+static_assert(sizeof(PipelineKey) == 10 * sizeof(std::uint32_t), "PipelineKey must not pad");
 
 struct PipelineKeyHash {
   std::size_t operator()(const PipelineKey& key) const noexcept {

@@ -8,6 +8,7 @@
 
 #include "facet_shaders/facet_frag.h"
 #include "facet_shaders/facet_vert.h"
+#include "facet_shaders/flat_geom.h"
 
 namespace facet {
 namespace {
@@ -33,26 +34,29 @@ vk::DescriptorSetLayout makeSetLayout(VkDevice device,
 
 }  // namespace
 
-PipelineLibrary::PipelineLibrary(const vk::Context& context) : context_(context) {
+PipelineLibrary::PipelineLibrary(const vk::Context& context, bool geometryStage)
+    : context_(context),
+      sharedStages_(VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
+                    (geometryStage ? VkShaderStageFlags{VK_SHADER_STAGE_GEOMETRY_BIT}
+                                   : VkShaderStageFlags{0})) {
   VkDevice device = context.device();
   vertex_ = makeModule(device, facet_facet_vert_spv, sizeof(facet_facet_vert_spv));
   fragment_ = makeModule(device, facet_facet_frag_spv, sizeof(facet_facet_frag_spv));
+  if (geometryStage)
+    geometry_ = makeModule(device, facet_flat_geom_spv, sizeof(facet_flat_geom_spv));
 
-  constexpr VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  const VkShaderStageFlags both = sharedStages_;
   frameSetLayout_ =
       makeSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, both, nullptr},
-                             {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, nullptr}});
+                             {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, both, nullptr}});
   meshSetLayout_ = makeSetLayout(
       device, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
                {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}});
 
   const std::array<VkDescriptorSetLayout, 2> sets = {frameSetLayout_.get(), meshSetLayout_.get()};
-  const VkPushConstantRange push{both, 0, sizeof(gpu::DrawData)};
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layoutInfo.setLayoutCount = static_cast<std::uint32_t>(sets.size());
   layoutInfo.pSetLayouts = sets.data();
-  layoutInfo.pushConstantRangeCount = 1;
-  layoutInfo.pPushConstantRanges = &push;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   FACET_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
   layout_ = vk::PipelineLayout(device, layout);
@@ -71,10 +75,11 @@ VkPipeline PipelineLibrary::get(const PipelineKey& key, bool* created) {
 }
 
 vk::Pipeline PipelineLibrary::build(const PipelineKey& key) const {
-  // Specialization constants 0..4, in the order of shaders/lighting.glsl.
-  const std::array<std::uint32_t, 5> constants = {key.method, key.lightCount, key.lightKinds,
-                                                  key.twoSided, key.specular};
-  std::array<VkSpecializationMapEntry, 5> entries{};
+  // Specialization constants 0..6, in the order of shaders/lighting.glsl.
+  const std::array<std::uint32_t, 7> constants = {
+      key.method,   key.lightCount,          key.lightKinds,     key.twoSided,
+      key.specular, key.flatInGeometryStage, key.lightAttenuated};
+  std::array<VkSpecializationMapEntry, 7> entries{};
   for (std::uint32_t i = 0; i < entries.size(); ++i)
     entries[i] = {i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)};
   VkSpecializationInfo specialization{};
@@ -83,7 +88,7 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) const {
   specialization.dataSize = sizeof(constants);
   specialization.pData = constants.data();
 
-  std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
+  std::array<VkPipelineShaderStageCreateInfo, 3> stages{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = vertex_.get();
@@ -92,6 +97,9 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) const {
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragment_.get();
+  stages[2] = stages[0];
+  stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
+  stages[2].module = geometry_.get();
 
   // Vertices are pulled from storage buffers: no vertex input state.
   VkPipelineVertexInputStateCreateInfo vertexInput{
@@ -153,7 +161,7 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) const {
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   info.pNext = &rendering;
-  info.stageCount = static_cast<std::uint32_t>(stages.size());
+  info.stageCount = key.flatInGeometryStage ? 3u : 2u;
   info.pStages = stages.data();
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &assembly;

@@ -12,7 +12,8 @@ namespace facet {
 
 class PipelineLibrary {
  public:
-  explicit PipelineLibrary(const vk::Context& context);
+  // `geometryStage`: also build flat.geom and let the shared resources reach that stage.
+  PipelineLibrary(const vk::Context& context, bool geometryStage);
 
   // The pipeline for `key`, created on first use. `created` is set when it was built now.
   VkPipeline get(const PipelineKey& key, bool* created = nullptr);
@@ -20,13 +21,17 @@ class PipelineLibrary {
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
   VkDescriptorSetLayout meshSetLayout() const { return meshSetLayout_.get(); }
   int size() const { return static_cast<int>(pipelines_.size()); }
+  // The stages that see the frame, object and push-constant data.
+  VkShaderStageFlags sharedStages() const { return sharedStages_; }
 
  private:
   vk::Pipeline build(const PipelineKey& key) const;
 
   const vk::Context& context_;
+  VkShaderStageFlags sharedStages_;
   vk::ShaderModule vertex_;
   vk::ShaderModule fragment_;
+  vk::ShaderModule geometry_;               // flat.geom, for FlatStrategy::GeometryStage only
   vk::DescriptorSetLayout frameSetLayout_;  // set 0: frame uniforms, object storage buffer
   vk::DescriptorSetLayout meshSetLayout_;   // set 1: vertex and index storage buffers
   vk::PipelineLayout layout_;

@@ -1,8 +1,10 @@
 #include "facet/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <unordered_map>
 #include <vector>
@@ -112,9 +114,10 @@ struct DrawItem {
 
 struct Renderer::Impl {
   explicit Impl(const RendererOptions& options)
-      : context(
-            {options.validation, options.device, options.printDevice, options.onValidationMessage}),
-        pipelines(context) {
+      : context({options.validation, options.device, options.printDevice,
+                 options.onValidationMessage, options.flatStrategy == FlatStrategy::GeometryStage}),
+        pipelines(context, options.flatStrategy == FlatStrategy::GeometryStage),
+        flatStrategy(options.flatStrategy) {
     VkDevice device = context.device();
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -135,6 +138,8 @@ struct Renderer::Impl {
     fence = vk::Fence(device, f);
 
     frameBuffer = vk::Buffer(context, sizeof(gpu::FrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
+    objectStride = (sizeof(gpu::ObjectData) + alignment - 1) / alignment * alignment;
     frameSet = allocateSet(pipelines.frameSetLayout());
   }
 
@@ -148,11 +153,12 @@ struct Renderer::Impl {
         constexpr std::uint32_t kSetsPerPool = 64;
         const VkDescriptorPoolSize sizes[] = {
             {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSetsPerPool},
+            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kSetsPerPool},
             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kSetsPerPool}};
         VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
         info.maxSets = kSetsPerPool;
-        info.poolSizeCount = 2;
+        info.poolSizeCount = 3;
         info.pPoolSizes = sizes;
         VkDescriptorPool pool = VK_NULL_HANDLE;
         FACET_VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
@@ -169,6 +175,18 @@ struct Renderer::Impl {
         FACET_VK_CHECK(result);
     }
     throw VulkanError("vkAllocateDescriptorSets failed on a fresh pool");
+  }
+
+  // The object slot binding: a dynamic uniform buffer whose window is one ObjectData.
+  void writeObjectSlot() {
+    VkDescriptorBufferInfo info{objectBuffer.get(), 0, sizeof(gpu::ObjectData)};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = frameSet;
+    write.dstBinding = 1;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    write.pBufferInfo = &info;
+    vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
   }
 
   void writeStorage(VkDescriptorSet set, std::uint32_t binding, const vk::Buffer& buffer,
@@ -264,13 +282,13 @@ struct Renderer::Impl {
   }
 
   void ensureObjectCapacity(std::size_t count) {
-    const VkDeviceSize needed = std::max<std::size_t>(count, 1) * sizeof(gpu::ObjectData);
+    const VkDeviceSize needed = std::max<std::size_t>(count, 1) * objectStride;
     if (objectBuffer.get() != VK_NULL_HANDLE && objectBuffer.size() >= needed) return;
     vkDeviceWaitIdle(context.device());
     objectBuffer = vk::Buffer(context, std::max<VkDeviceSize>(needed, 2 * objectBuffer.size()),
-                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+                              VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     writeStorage(frameSet, 0, frameBuffer, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
-    writeStorage(frameSet, 1, objectBuffer);
+    writeObjectSlot();
   }
 
   void checkSettings(const RenderSettings& settings) const {
@@ -297,26 +315,33 @@ struct Renderer::Impl {
     frameData.projection = scene.camera.projectionZeroToOne(aspect);
     frameData.globalAmbient = scene.globalAmbient;
     std::uint32_t lightKinds = 0;
+    std::uint32_t lightAttenuated = 0;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
       const Light& light = scene.lights[i];
       const EyeSpaceLight eye = toEyeSpace(scene, light);
       gpu::LightData& l = frameData.lights[i];
-      l.position = glm::vec4(eye.position);
+      // A directional light's L is constant: normalised here, in double precision.
+      l.position = eye.position.w == 0.0
+                       ? glm::vec4(glm::vec3(glm::normalize(glm::dvec3(eye.position))), 0.0f)
+                       : glm::vec4(eye.position);
       l.ambient = light.ambient;
       l.diffuse = light.diffuse;
       l.specular = light.specular;
       l.attenuation = glm::vec4(light.attenuation, 0.0f);
       const double cutoff = glm::radians(static_cast<double>(light.spotCutoffDegrees));
-      l.spot = glm::vec4(glm::vec3(eye.spotDirection), static_cast<float>(std::cos(cutoff)));
+      // cos(90 degrees) is exactly 0, not 6e-17, so that dot(-L, s) = 0 is inside the cone.
+      const double cosCutoff = light.spotCutoffDegrees == 90.0f ? 0.0 : std::cos(cutoff);
+      l.spot = glm::vec4(glm::vec3(eye.spotDirection), static_cast<float>(cosCutoff));
       l.spotParams = glm::vec4(light.spotExponent, 0.0f, 0.0f, 0.0f);
       lightKinds |= lightKind(light) << (2 * i);
+      if (light.attenuation != glm::vec3(1.0f, 0.0f, 0.0f)) lightAttenuated |= 1u << i;
     }
     frameBuffer.write(&frameData, sizeof(frameData));
 
     // Per-object data and the draw list: opaque in scene order, then translucent back to front.
     std::vector<DrawItem> opaque;
     std::vector<std::pair<float, DrawItem>> translucent;
-    auto* objects = static_cast<gpu::ObjectData*>(objectBuffer.mapped());
+    auto* objects = static_cast<std::byte*>(objectBuffer.mapped());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
       const Object& object = scene.objects[i];
       if (!object.mesh || object.mesh->indices.empty()) continue;
@@ -326,12 +351,13 @@ struct Renderer::Impl {
       data.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(modelView)));
       data.front = toGpu(object.material);
       data.back = toGpu(object.backMaterial.value_or(object.material));
-      objects[i] = data;
+      std::memcpy(objects + i * objectStride, &data, sizeof(data));
 
       PipelineKey key;
       key.method = static_cast<std::uint32_t>(scene.methodFor(object, settings.method));
       key.lightCount = static_cast<std::uint32_t>(scene.lights.size());
       key.lightKinds = lightKinds;
+      key.lightAttenuated = lightAttenuated;
       key.twoSided = object.twoSided ? 1u : 0u;
       key.specular = (object.material.hasSpecular() || (object.twoSided && object.backMaterial &&
                                                         object.backMaterial->hasSpecular()))
@@ -340,6 +366,10 @@ struct Renderer::Impl {
       key.cullMode = vulkanCull(object.cull);
       key.blend = object.material.translucent() ? 1u : 0u;
       key.colorFormat = static_cast<std::uint32_t>(vulkanFormat(settings.format));
+      key.flatInGeometryStage = key.method == static_cast<std::uint32_t>(ShadingMethod::Flat) &&
+                                        flatStrategy == FlatStrategy::GeometryStage
+                                    ? 1u
+                                    : 0u;
       DrawItem item{static_cast<std::uint32_t>(i), &upload(object.mesh), key};
       stats.triangles += item.mesh->indexCount / 3;
       if (key.blend)
@@ -454,21 +484,18 @@ struct Renderer::Impl {
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 
     VkPipeline bound = VK_NULL_HANDLE;
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1,
-                            &frameSet, 0, nullptr);
     for (std::size_t i = 0; i < draws.size(); ++i) {
       const DrawItem& item = draws[i];
       if (drawPipelines[i] != bound) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipelines[i]);
         bound = drawPipelines[i];
       }
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 1, 1,
-                              &item.mesh->set, 0, nullptr);
-      const gpu::DrawData push{item.objectIndex};
-      vkCmdPushConstants(cmd, pipelines.layout(),
-                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
-                         &push);
-      if (item.key.method == static_cast<std::uint32_t>(ShadingMethod::Flat)) {
+      const auto objectOffset = static_cast<std::uint32_t>(item.objectIndex * objectStride);
+      const std::array<VkDescriptorSet, 2> sets = {frameSet, item.mesh->set};
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 2,
+                              sets.data(), 1, &objectOffset);
+      if (item.key.method == static_cast<std::uint32_t>(ShadingMethod::Flat) &&
+          !item.key.flatInGeometryStage) {
         // Flat pulls its whole triangle in the vertex shader: one invocation per corner.
         vkCmdDraw(cmd, item.mesh->indexCount, 1, 0, 0);
       } else {
@@ -511,10 +538,12 @@ struct Renderer::Impl {
   std::unordered_map<VkDescriptorSet, VkDescriptorPool> setPools;
   VkDescriptorSet frameSet = VK_NULL_HANDLE;
   vk::Buffer frameBuffer;
-  vk::Buffer objectBuffer;
+  vk::Buffer objectBuffer;  // one ObjectData slot of objectStride bytes per scene object
+  VkDeviceSize objectStride = 0;
   std::unordered_map<const Mesh*, GpuMesh> meshes;
   RenderTarget target;
   FrameStats last;
+  FlatStrategy flatStrategy;
 };
 
 Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}

@@ -71,6 +71,26 @@ TEST_F(GpuTest, FlatIgnoresVertexNormals) {
   EXPECT_EQ(reference.bytes, withBentNormals.bytes);
 }
 
+// The alternative flat path (a geometry stage) gives the same image as the default (vertex
+// pulling); docs/BENCHMARKS.md compares their speed.
+TEST_F(GpuTest, FlatGeometryStageMatchesVertexPulling) {
+  RendererOptions options;
+  options.validation = true;
+  options.flatStrategy = FlatStrategy::GeometryStage;
+  std::vector<std::string> messages;
+  options.onValidationMessage = [&](const std::string& m) { messages.push_back(m); };
+  Renderer geometryStage(options);
+  const Scene scene = lectureSphereScene(16);
+  RenderSettings settings;
+  settings.width = settings.height = 96;
+  settings.method = ShadingMethod::Flat;
+  const Image viaGeometry = geometryStage.render(scene, settings);
+  EXPECT_TRUE(
+      matchesReference(viaGeometry, oracle::renderReference(scene, 96, 96, ShadingMethod::Flat)));
+  EXPECT_EQ(viaGeometry.bytes, render(scene, 96, 96, ShadingMethod::Flat).bytes);
+  EXPECT_TRUE(messages.empty()) << messages.front();
+}
+
 // The lecture: Gouraud "may show edges" and misses highlights that fall inside a triangle of a
 // coarse, shiny surface; Phong shows them.
 TEST_F(GpuTest, GouraudMissesHighlightThatPhongShows) {

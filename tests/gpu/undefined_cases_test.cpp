@@ -119,6 +119,10 @@ struct Rejection {
   void (*breakIt)(Scene&);
 };
 
+void PrintTo(const Rejection& rejection, std::ostream* out) {
+  *out << rejection.field;
+}
+
 class OutOfRangeInput : public ::testing::TestWithParam<Rejection> {};
 
 TEST_P(OutOfRangeInput, IsRejectedNamingTheField) {

@@ -2,12 +2,20 @@
 // checks.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "facet/scene.hpp"
+
+namespace facet {
+// Test names and failure messages print the method by name.
+inline void PrintTo(ShadingMethod method, std::ostream* out) {
+  *out << toString(method);
+}
+}  // namespace facet
 
 namespace facet::test {
 

@@ -59,6 +59,10 @@ struct BadScene {
   const char* value;  // must appear in the message
 };
 
+void PrintTo(const BadScene& bad, std::ostream* out) {
+  *out << bad.json;
+}
+
 class BadSceneFile : public ::testing::TestWithParam<BadScene> {};
 
 TEST_P(BadSceneFile, IsRejectedNamingFileFieldAndValue) {

@@ -14,6 +14,12 @@
 
 namespace facet {
 
+// Where flat shading assembles its triangle (it needs the geometric normal and the centroid).
+enum class FlatStrategy {
+  VertexPulling,  // the vertex shader reads its whole triangle from storage buffers (default)
+  GeometryStage,  // a geometry shader used by the flat variant alone (needs geometryShader)
+};
+
 struct RendererOptions {
   // Khronos validation layer (core + synchronization). Every message goes to `onValidationMessage`
   // (or stderr) and is counted.
@@ -23,6 +29,8 @@ struct RendererOptions {
   std::string device;
   // Print the chosen device to stderr.
   bool printDevice = false;
+  // The faster of the two on lavapipe is the default; docs/BENCHMARKS.md has the figures.
+  FlatStrategy flatStrategy = FlatStrategy::VertexPulling;
   std::function<void(const std::string&)> onValidationMessage;
 };
 

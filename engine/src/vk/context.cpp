@@ -123,8 +123,17 @@ Context::Context(const ContextOptions& options) : options_(options) {
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   features13.dynamicRendering = VK_TRUE;
   features13.synchronization2 = VK_TRUE;
+  VkPhysicalDeviceFeatures2 deviceFeatures{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  if (options_.geometryShader) {
+    VkPhysicalDeviceFeatures supported{};
+    vkGetPhysicalDeviceFeatures(physicalDevice_, &supported);
+    if (!supported.geometryShader)
+      throw DeviceError(deviceName() + " has no geometry shaders (FlatStrategy::GeometryStage)");
+    deviceFeatures.features.geometryShader = VK_TRUE;
+  }
+  deviceFeatures.pNext = &features13;
   VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-  deviceInfo.pNext = &features13;
+  deviceInfo.pNext = &deviceFeatures;
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
   FACET_VK_CHECK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_));

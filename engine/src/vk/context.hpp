@@ -16,6 +16,7 @@ struct ContextOptions {
   std::string device;       // index or name substring; empty: FACET_DEVICE, else lavapipe
   bool printDevice = false;
   std::function<void(const std::string&)> onValidationMessage;
+  bool geometryShader = false;  // enable the geometryShader feature (DeviceError if missing)
 };
 
 class Context {

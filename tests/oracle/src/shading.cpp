@@ -25,7 +25,7 @@ glm::dvec3 normalizedOrZero(const glm::dvec3& v) {
 double powClamped(double base, double exponent) {
   if (exponent == 0.0) return 1.0;
   if (!(base > 0.0)) return 0.0;
-  return std::pow(base, exponent);
+  return std::pow(std::min(base, 1.0), exponent);  // a cosine rounded above 1 stays 1
 }
 
 // 1 / (a + b d + c d^2). A denominator that is not positive (all-zero coefficients, or a = 0 with
@@ -42,7 +42,9 @@ double spotFactor(const facet::Light& light, const glm::dvec3& L, const glm::dve
   const double cutoff = static_cast<double>(light.spotCutoffDegrees);
   if (cutoff == 180.0) return 1.0;
   const double cosine = glm::dot(-L, s);
-  if (!(cosine >= std::cos(cutoff * std::numbers::pi / 180.0))) return 0.0;
+  // The cone's edge at exactly 90 degrees is dot = 0 (std::cos gives 6e-17 there).
+  const double edge = cutoff == 90.0 ? 0.0 : std::cos(cutoff * std::numbers::pi / 180.0);
+  if (!(cosine >= edge)) return 0.0;
   return powClamped(std::max(cosine, 0.0), static_cast<double>(light.spotExponent));
 }
 
