@@ -29,6 +29,12 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
     throw InputError(where, "image",
                      std::to_string(image.width) + "x" + std::to_string(image.height),
                      "empty image");
+  const std::size_t values = static_cast<std::size_t>(image.width) * image.height * 4;
+  const std::size_t given =
+      image.format == OutputFormat::Rgba32F ? image.floats.size() : image.bytes.size();
+  if (given != values)
+    throw InputError(where, "image", std::to_string(given) + " values",
+                     "expected width * height * 4 = " + std::to_string(values));
   // The temporary keeps the real extension so that OpenImageIO picks the right writer.
   const std::filesystem::path temp =
       path.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path.filename().string());

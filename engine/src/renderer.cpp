@@ -244,6 +244,18 @@ struct Renderer::Impl {
     return meshes.emplace(mesh.get(), std::move(gpu)).first->second;
   }
 
+  // Frees the GPU copies of meshes nobody holds any more (the frame that used them is done).
+  void sweepMeshes() {
+    for (auto it = meshes.begin(); it != meshes.end();) {
+      if (it->second.source.expired()) {
+        vkFreeDescriptorSets(context.device(), poolOf(it->second.set), 1, &it->second.set);
+        it = meshes.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
   VkDescriptorPool poolOf(VkDescriptorSet set) {
     auto it = setPools.find(set);
     VkDescriptorPool pool = it->second;
@@ -364,7 +376,7 @@ struct Renderer::Impl {
                          ? 1u
                          : 0u;
       key.cullMode = vulkanCull(object.cull);
-      key.blend = object.material.translucent() ? 1u : 0u;
+      key.blend = object.translucent() ? 1u : 0u;
       key.colorFormat = static_cast<std::uint32_t>(vulkanFormat(settings.format));
       key.flatInGeometryStage = key.method == static_cast<std::uint32_t>(ShadingMethod::Flat) &&
                                         flatStrategy == FlatStrategy::GeometryStage
@@ -402,8 +414,10 @@ struct Renderer::Impl {
     submit.pCommandBufferInfos = &cmdInfo;
     VkFence f = fence.get();
     FACET_VK_CHECK(vkQueueSubmit2(context.queue(), 1, &submit, f));
-    FACET_VK_CHECK(vkWaitForFences(context.device(), 1, &f, VK_TRUE, UINT64_MAX));
-    FACET_VK_CHECK(vkResetFences(context.device(), 1, &f));
+    const VkResult waited = vkWaitForFences(context.device(), 1, &f, VK_TRUE, UINT64_MAX);
+    FACET_VK_CHECK(vkResetFences(context.device(), 1, &f));  // before a throw, for the next frame
+    FACET_VK_CHECK(waited);
+    sweepMeshes();
     stats.gpuMs = msSince(gpuStart);
 
     if (out != nullptr) {
@@ -436,8 +450,11 @@ struct Renderer::Impl {
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     FACET_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
 
-    imageBarrier(cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                 VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+    // The previous frame either copied the image out or (renderOnly) only wrote it.
+    imageBarrier(cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                 VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     imageBarrier(

@@ -2,6 +2,7 @@
 // and the properties that tell them apart.
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #include "gpu_test.hpp"
 #include "test_scenes.hpp"
@@ -79,7 +80,13 @@ TEST_F(GpuTest, FlatGeometryStageMatchesVertexPulling) {
   options.flatStrategy = FlatStrategy::GeometryStage;
   std::vector<std::string> messages;
   options.onValidationMessage = [&](const std::string& m) { messages.push_back(m); };
-  Renderer geometryStage(options);
+  std::optional<Renderer> created;
+  try {
+    created.emplace(options);
+  } catch (const DeviceError& error) {
+    GTEST_SKIP() << error.what();
+  }
+  Renderer& geometryStage = *created;
   const Scene scene = lectureSphereScene(16);
   RenderSettings settings;
   settings.width = settings.height = 96;

@@ -49,13 +49,19 @@ TEST_P(Transparency, OpaqueIsDrawnFirstAndSeenThroughGlass) {
 TEST_P(Transparency, TranslucentDoesNotWriteDepth) {
   Scene scene;
   scene.camera.position = {0.0f, 0.0f, 4.0f};
-  // Two translucent planes; the far one is larger, so it is drawn first, and the near one must
-  // still blend over it where they overlap, and the far one must not be hidden by depth.
-  scene.objects.push_back(planeObject(3.0f, 1, glass({0, 0, 1}, 0.5f), facingCamera(-0.5f)));
-  scene.objects.push_back(planeObject(1.0f, 1, glass({1, 0, 0}, 0.5f), facingCamera(0.5f)));
+  // Two translucent planes crossing in an X, with the same origin: red is drawn first. On the
+  // side where green lies behind red, depth writes would hide green; without them it blends.
+  auto crossing = [](float degrees) {
+    return glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::vec3(0, 1, 0)) *
+           facingCamera(0.0f);
+  };
+  scene.objects.push_back(planeObject(2.0f, 1, glass({1, 0, 0}, 0.5f), crossing(30.0f)));
+  scene.objects.push_back(planeObject(2.0f, 1, glass({0, 1, 0}, 0.5f), crossing(-30.0f)));
   const Image image = renderAndCompare(scene, 96, 96, GetParam());
-  EXPECT_GT(pixel(image, 48, 48).b, 50);
-  EXPECT_GT(pixel(image, 48, 48).r, 100);
+  for (int x : {28, 68}) {  // both sides of the crossing
+    EXPECT_GT(pixel(image, x, 48).g, 100) << x;
+    EXPECT_GT(pixel(image, x, 48).r, 50) << x;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Transparency, ::testing::ValuesIn(kAllMethods), methodName);

@@ -30,6 +30,8 @@ TEST_P(UndefinedCases, PowZeroZeroIsOne) {
   m.specular = {0.5f, 0.5f, 0.5f, 1.0f};
   const Image image = renderFinite(scene, 64);
   EXPECT_NEAR(image.floats[(32 * 64 + 32) * 4], 0.5f, 1e-3f);
+  // Also far from the highlight, where N.H is well below 1: still k_s * I_s.
+  EXPECT_NEAR(image.floats[(20 * 64 + 48) * 4], 0.5f, 1e-3f);
 }
 
 TEST_P(UndefinedCases, SpotExponentZeroIsOneInsideTheCone) {
@@ -61,7 +63,10 @@ TEST_P(UndefinedCases, DegenerateTriangleGivesAmbientAndEmissionOnly) {
   mesh.indices = {0, 1, 2, 3, 4, 5};
   Scene scene = lectureSphereScene(8);
   scene.objects[0] = meshObject(mesh, lectureMaterial());
-  renderFinite(scene, 64);
+  const Image image = renderFinite(scene, 64);
+  // The real triangle is drawn; the degenerate one covers nothing and leaves the background.
+  EXPECT_GT(image.floats[(40 * 64 + 40) * 4], 0.0f);
+  EXPECT_EQ(image.floats[(32 * 64 + 10) * 4], 0.0f);
 }
 
 TEST_P(UndefinedCases, LightAtTheShadedPointGivesItsAmbientOnly) {

@@ -17,6 +17,10 @@ std::vector<std::string>& messages() {
 }  // namespace
 
 Renderer& sharedRenderer() {
+  // The message store is built before the renderer, so it outlives it: messages sent while the
+  // device is torn down at exit still land somewhere valid.
+  messageMutex();
+  messages();
   static Renderer renderer([] {
     RendererOptions options;
     options.validation = true;

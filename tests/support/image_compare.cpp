@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 namespace facet::test {
@@ -25,26 +26,29 @@ std::string Comparison::summary() const {
   return out.str();
 }
 
-Comparison compare(const Image& actual, const oracle::ReferenceImage& expected) {
+Comparison compare(const Image& actual, const oracle::ReferenceImage& expected,
+                   const Tolerance& tolerance) {
   Comparison result;
   double sum = 0.0;
   for (int y = 0; y < actual.height; ++y) {
     for (int x = 0; x < actual.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * actual.width + x;
       double diff = 0.0;
-      for (int c = 0; c < 4; ++c)
-        diff = std::max(diff, std::abs(actual.channel(x, y, c) -
-                                       expectedChannel(expected, i, c, actual.format)) *
-                                  255.0);
+      for (int c = 0; c < 4; ++c) {
+        const double d =
+            std::abs(actual.channel(x, y, c) - expectedChannel(expected, i, c, actual.format)) *
+            255.0;
+        diff = std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(diff, d);
+      }
       if (expected.nearEdge[i]) {
         ++result.edgePixels;
-        if (diff > 8.0) ++result.edgeOverMax;
+        if (diff > tolerance.edgeMax) ++result.edgeOverMax;
       } else {
         ++result.interiorPixels;
         sum += diff;
         result.interiorMaxDiff = std::max(result.interiorMaxDiff, diff);
-        if (diff > 2.0) ++result.interiorOverClose;
-        if (diff > 8.0) ++result.interiorOverMax;
+        if (diff > tolerance.interiorClose) ++result.interiorOverClose;
+        if (diff > tolerance.interiorMax) ++result.interiorOverMax;
       }
     }
   }
@@ -112,7 +116,7 @@ std::string writeFailureImages(const std::string& name, const Image& actual,
                                             const Tolerance& tolerance) {
   if (actual.width != expected.width || actual.height != expected.height)
     return ::testing::AssertionFailure() << "size differs";
-  const Comparison c = compare(actual, expected);
+  const Comparison c = compare(actual, expected, tolerance);
   const bool interiorOk =
       c.interiorPixels > 0 &&
       static_cast<double>(c.interiorPixels - c.interiorOverClose) >=

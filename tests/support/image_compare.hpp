@@ -38,7 +38,8 @@ struct Comparison {
 };
 
 // Per-pixel difference (max over RGBA, in 1/255) of `actual` against the reference's values.
-Comparison compare(const Image& actual, const oracle::ReferenceImage& expected);
+Comparison compare(const Image& actual, const oracle::ReferenceImage& expected,
+                   const Tolerance& tolerance = {});
 
 // Writes actual / expected / diff PNGs under test-failures/<name>-*.png; returns their paths.
 std::string writeFailureImages(const std::string& name, const Image& actual,

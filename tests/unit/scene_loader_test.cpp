@@ -100,6 +100,24 @@ const BadScene kBadScenes[] = {
 
 INSTANTIATE_TEST_SUITE_P(Errors, BadSceneFile, ::testing::ValuesIn(kBadScenes));
 
+TEST(SceneFile, HostileNestingIsRejectedNotRecursed) {
+  const std::string deep =
+      "{\"objects\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  try {
+    parseScene(deep, "deep.json");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("nested deeper than"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(SceneFile, ProjectiveMatrixIsRejected) {
+  EXPECT_THROW(
+      parseScene(R"({"objects": [{"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0.5, 0,0,0,1]}]})", "m.json"),
+      InputError);
+}
+
 TEST(SceneFile, MissingFileNamesTheFile) {
   try {
     loadSceneFile("/nonexistent/scene.json");

@@ -95,6 +95,12 @@ struct Object {
   std::optional<ShadingMethod> method;   // overrides Scene::method
   CullMode cull = CullMode::None;
   bool twoSided = false;
+
+  // Drawn in the translucent pass (sorted, blended, no depth writes): either material that can
+  // be seen has alpha < 1.
+  bool translucent() const {
+    return material.translucent() || (twoSided && backMaterial && backMaterial->translucent());
+  }
 };
 
 struct Camera {

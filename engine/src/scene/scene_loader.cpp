@@ -677,9 +677,11 @@ class DuplicateKeyCheck {
     using Event = nlohmann::json::parse_event_t;
     switch (event) {
       case Event::object_start:
+        checkDepth();
         frames_.push_back({false, childPath(), {}, {}, 0});
         break;
       case Event::array_start:
+        checkDepth();
         frames_.push_back({true, childPath(), {}, {}, 0});
         break;
       case Event::key: {
@@ -722,6 +724,13 @@ class DuplicateKeyCheck {
   }
 
   const std::string& source_;
+  // A scene nests a few levels; a hostile file nesting thousands would cost memory and stack.
+  static constexpr std::size_t kMaxDepth = 64;
+  void checkDepth() const {
+    if (frames_.size() >= kMaxDepth)
+      throw InputError(source_, childPath(), "(nested " + std::to_string(frames_.size()) + " deep)",
+                       "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  }
   std::vector<Frame> frames_;
 };
 

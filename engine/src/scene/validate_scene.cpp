@@ -131,6 +131,12 @@ void checkModelMatrix(const glm::mat4& model, const std::string& source, const s
                        "must be finite");
     }
   }
+  if (model[0][3] != 0.0f || model[1][3] != 0.0f || model[2][3] != 0.0f || model[3][3] != 1.0f) {
+    throw InputError(
+        source, field,
+        "bottom row " + vectorText(glm::vec4(model[0][3], model[1][3], model[2][3], model[3][3])),
+        "must be (0, 0, 0, 1): projective model transforms are not supported");
+  }
   const glm::dmat3 linear = glm::dmat3(glm::dmat4(model));
   const double determinant = glm::determinant(linear);
   if (!(determinant > 0.0)) {

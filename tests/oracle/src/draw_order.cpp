@@ -14,7 +14,7 @@ std::vector<int> drawOrder(const facet::Scene& scene) {
     const facet::Object& object = scene.objects[i];
     if (!object.mesh) continue;
     const int index = static_cast<int>(i);
-    if (object.material.translucent()) {
+    if (object.translucent()) {
       const double z = (view * toDouble(object.model) * glm::dvec4(0.0, 0.0, 0.0, 1.0)).z;
       translucent.emplace_back(z, index);
     } else {

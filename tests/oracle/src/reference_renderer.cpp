@@ -183,7 +183,7 @@ class Rasterizer {
     draw.frontMaterial = &object.material;
     draw.backMaterial = object.backMaterial ? &*object.backMaterial : &object.material;
     draw.twoSided = object.twoSided;
-    draw.translucent = object.material.translucent();
+    draw.translucent = object.translucent();
     draw.cull = object.cull;
 
     const glm::dmat4 modelView = view_ * toDouble(object.model);
