@@ -17,6 +17,11 @@ out=build/bench/core.jsonl
 : >"$out"
 for round in $(seq "$repeats"); do
   build/release/apps/facet_bench/facet_bench --repeats 1 --frames 30 | sed "s/^{/{\"round\":$round,/" >>"$out"
+  # Both flat paths, for docs/BENCHMARKS.md (the plain "flat" rows are the automatic choice).
+  for strategy in pull geometry; do
+    build/release/apps/facet_bench/facet_bench --repeats 1 --frames 30 --methods flat --flat "$strategy" |
+      sed "s/^{/{\"round\":$round,/; s/\"method\":\"flat\"/\"method\":\"flat-$strategy\"/" >>"$out"
+  done
   for method in gouraud phong; do
     for size in 512 1024; do
       line=$(python3 apps/facet_bench/peer_gl.py --method "$method" --size "$size" --seg 64 --frames 30)

@@ -65,7 +65,7 @@ int run(int argc, char** argv) {
   int frames = 30;
   int repeats = 5;
   std::string device;
-  facet::FlatStrategy flatStrategy = facet::FlatStrategy::VertexPulling;
+  facet::FlatStrategy flatStrategy = facet::FlatStrategy::Automatic;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto next = [&]() -> std::string {
@@ -86,18 +86,21 @@ int run(int argc, char** argv) {
       repeats = std::stoi(next());
     } else if (arg == "--flat") {
       const std::string strategy = next();
-      if (strategy == "pull")
+      if (strategy == "auto")
+        flatStrategy = facet::FlatStrategy::Automatic;
+      else if (strategy == "pull")
         flatStrategy = facet::FlatStrategy::VertexPulling;
       else if (strategy == "geometry")
         flatStrategy = facet::FlatStrategy::GeometryStage;
       else
-        throw facet::InputError("<command line>", "--flat", strategy, "expected pull or geometry");
+        throw facet::InputError("<command line>", "--flat", strategy,
+                                "expected auto, pull or geometry");
     } else if (arg == "--device") {
       device = next();
     } else if (arg == "-h" || arg == "--help") {
       std::puts(
           "usage: facet_bench [--sizes 512,1024] [--methods flat,gouraud,phong] [--seg 64]"
-          " [--frames 30] [--repeats 5] [--flat pull|geometry] [--device SEL]");
+          " [--frames 30] [--repeats 5] [--flat auto|pull|geometry] [--device SEL]");
       return 0;
     } else {
       throw facet::InputError("<command line>", arg, arg, "unknown option");
@@ -151,7 +154,7 @@ int run(int argc, char** argv) {
           "\"triangles\":%llu,\"draw_ms\":%.3f,\"draw_readback_ms\":%.3f,\"first_frame_ms\":%.1f,"
           "\"pipeline_ms\":%.1f,\"renderer_create_ms\":%.1f,\"frames\":%d,\"repeats\":%d}\n",
           renderer.deviceName().c_str(), name.c_str(),
-          flatStrategy == facet::FlatStrategy::GeometryStage ? "geometry" : "pull", size,
+          renderer.flatStrategy() == facet::FlatStrategy::GeometryStage ? "geometry" : "pull", size,
           static_cast<unsigned long long>(renderer.lastFrameStats().triangles), median(drawRuns),
           median(fullRuns), firstMs, pipelineMs, createMs, frames, repeats);
       std::fflush(stdout);

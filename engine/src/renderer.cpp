@@ -112,12 +112,33 @@ struct DrawItem {
 
 }  // namespace
 
+static vk::ContextOptions::Feature geometryShaderWanted(FlatStrategy strategy) {
+  switch (strategy) {
+    case FlatStrategy::Automatic:
+      return vk::ContextOptions::Feature::IfAvailable;
+    case FlatStrategy::GeometryStage:
+      return vk::ContextOptions::Feature::Required;
+    case FlatStrategy::VertexPulling:
+      return vk::ContextOptions::Feature::Off;
+  }
+  return vk::ContextOptions::Feature::Off;
+}
+
+// On lavapipe the geometry stage shades each triangle once, where vertex pulling shades it at
+// every corner and loses the post-transform cache (docs/BENCHMARKS.md); on GPUs geometry shaders
+// are often slow paths, so pulling is kept there.
+static FlatStrategy resolve(FlatStrategy requested, const vk::Context& context) {
+  if (requested != FlatStrategy::Automatic) return requested;
+  return context.isCpuDevice() && context.geometryShaderEnabled() ? FlatStrategy::GeometryStage
+                                                                  : FlatStrategy::VertexPulling;
+}
+
 struct Renderer::Impl {
   explicit Impl(const RendererOptions& options)
       : context({options.validation, options.device, options.printDevice,
-                 options.onValidationMessage, options.flatStrategy == FlatStrategy::GeometryStage}),
-        pipelines(context, options.flatStrategy == FlatStrategy::GeometryStage),
-        flatStrategy(options.flatStrategy) {
+                 options.onValidationMessage, geometryShaderWanted(options.flatStrategy)}),
+        flatStrategy(resolve(options.flatStrategy, context)),
+        pipelines(context, flatStrategy == FlatStrategy::GeometryStage) {
     VkDevice device = context.device();
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -547,6 +568,7 @@ struct Renderer::Impl {
   }
 
   vk::Context context;
+  FlatStrategy flatStrategy;  // resolved: never Automatic
   PipelineLibrary pipelines;
   vk::CommandPool commandPool;
   VkCommandBuffer commandBuffer = VK_NULL_HANDLE;  // freed with the pool
@@ -560,7 +582,6 @@ struct Renderer::Impl {
   std::unordered_map<const Mesh*, GpuMesh> meshes;
   RenderTarget target;
   FrameStats last;
-  FlatStrategy flatStrategy;
 };
 
 Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}
@@ -581,6 +602,7 @@ FrameStats Renderer::renderOnly(const Scene& scene, const RenderSettings& settin
 const FrameStats& Renderer::lastFrameStats() const {
   return impl_->last;
 }
+FlatStrategy Renderer::flatStrategy() const { return impl_->flatStrategy; }
 std::string Renderer::deviceName() const {
   return impl_->context.deviceName();
 }

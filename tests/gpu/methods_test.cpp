@@ -75,27 +75,30 @@ TEST_F(GpuTest, FlatIgnoresVertexNormals) {
 // The alternative flat path (a geometry stage) gives the same image as the default (vertex
 // pulling); docs/BENCHMARKS.md compares their speed.
 TEST_F(GpuTest, FlatGeometryStageMatchesVertexPulling) {
-  RendererOptions options;
-  options.validation = true;
-  options.flatStrategy = FlatStrategy::GeometryStage;
-  std::vector<std::string> messages;
-  options.onValidationMessage = [&](const std::string& m) { messages.push_back(m); };
-  std::optional<Renderer> created;
-  try {
-    created.emplace(options);
-  } catch (const DeviceError& error) {
-    GTEST_SKIP() << error.what();
-  }
-  Renderer& geometryStage = *created;
   const Scene scene = lectureSphereScene(16);
   RenderSettings settings;
   settings.width = settings.height = 96;
   settings.method = ShadingMethod::Flat;
-  const Image viaGeometry = geometryStage.render(scene, settings);
-  EXPECT_TRUE(
-      matchesReference(viaGeometry, oracle::renderReference(scene, 96, 96, ShadingMethod::Flat)));
-  EXPECT_EQ(viaGeometry.bytes, render(scene, 96, 96, ShadingMethod::Flat).bytes);
-  EXPECT_TRUE(messages.empty()) << messages.front();
+  std::vector<Image> images;
+  for (FlatStrategy strategy : {FlatStrategy::VertexPulling, FlatStrategy::GeometryStage}) {
+    RendererOptions options;
+    options.validation = true;
+    options.flatStrategy = strategy;
+    std::vector<std::string> messages;
+    options.onValidationMessage = [&](const std::string& m) { messages.push_back(m); };
+    std::optional<Renderer> created;
+    try {
+      created.emplace(options);
+    } catch (const DeviceError& error) {
+      GTEST_SKIP() << error.what();
+    }
+    EXPECT_EQ(created->flatStrategy(), strategy);
+    images.push_back(created->render(scene, settings));
+    EXPECT_TRUE(matchesReference(images.back(),
+                                 oracle::renderReference(scene, 96, 96, ShadingMethod::Flat)));
+    EXPECT_TRUE(messages.empty()) << messages.front();
+  }
+  EXPECT_EQ(images[0].bytes, images[1].bytes);
 }
 
 // The lecture: Gouraud "may show edges" and misses highlights that fall inside a triangle of a

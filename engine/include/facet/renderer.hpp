@@ -16,7 +16,8 @@ namespace facet {
 
 // Where flat shading assembles its triangle (it needs the geometric normal and the centroid).
 enum class FlatStrategy {
-  VertexPulling,  // the vertex shader reads its whole triangle from storage buffers (default)
+  Automatic,      // GeometryStage on CPU devices that have it (faster on lavapipe), else pulling
+  VertexPulling,  // the vertex shader reads its whole triangle from storage buffers
   GeometryStage,  // a geometry shader used by the flat variant alone (needs geometryShader)
 };
 
@@ -29,8 +30,8 @@ struct RendererOptions {
   std::string device;
   // Print the chosen device to stderr.
   bool printDevice = false;
-  // The faster of the two on lavapipe is the default; docs/BENCHMARKS.md has the figures.
-  FlatStrategy flatStrategy = FlatStrategy::VertexPulling;
+  // docs/BENCHMARKS.md has the figures behind the automatic choice.
+  FlatStrategy flatStrategy = FlatStrategy::Automatic;
   std::function<void(const std::string&)> onValidationMessage;
 };
 
@@ -66,6 +67,7 @@ class Renderer {
   const FrameStats& lastFrameStats() const;
 
   std::string deviceName() const;
+  FlatStrategy flatStrategy() const;  // the strategy in use (never Automatic)
   std::uint64_t validationMessageCount() const;
   int cachedPipelineCount() const;
   // Largest width or height an offscreen target may have on this device.

@@ -124,12 +124,13 @@ Context::Context(const ContextOptions& options) : options_(options) {
   features13.dynamicRendering = VK_TRUE;
   features13.synchronization2 = VK_TRUE;
   VkPhysicalDeviceFeatures2 deviceFeatures{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-  if (options_.geometryShader) {
+  if (options_.geometryShader != ContextOptions::Feature::Off) {
     VkPhysicalDeviceFeatures supported{};
     vkGetPhysicalDeviceFeatures(physicalDevice_, &supported);
-    if (!supported.geometryShader)
+    if (!supported.geometryShader && options_.geometryShader == ContextOptions::Feature::Required)
       throw DeviceError(deviceName() + " has no geometry shaders (FlatStrategy::GeometryStage)");
-    deviceFeatures.features.geometryShader = VK_TRUE;
+    geometryShader_ = supported.geometryShader == VK_TRUE;
+    deviceFeatures.features.geometryShader = supported.geometryShader;
   }
   deviceFeatures.pNext = &features13;
   VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};

@@ -16,7 +16,8 @@ struct ContextOptions {
   std::string device;       // index or name substring; empty: FACET_DEVICE, else lavapipe
   bool printDevice = false;
   std::function<void(const std::string&)> onValidationMessage;
-  bool geometryShader = false;  // enable the geometryShader feature (DeviceError if missing)
+  enum class Feature { Off, IfAvailable, Required };
+  Feature geometryShader = Feature::Off;  // Required: DeviceError when the device lacks it
 };
 
 class Context {
@@ -36,6 +37,8 @@ class Context {
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   std::string deviceName() const { return properties_.deviceName; }
   std::uint64_t validationMessageCount() const { return validationMessages_.load(); }
+  bool geometryShaderEnabled() const { return geometryShader_; }
+  bool isCpuDevice() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
 
   // A memory type index with all of `required` (and `preferred` too where one exists).
   std::uint32_t findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required,
@@ -56,6 +59,7 @@ class Context {
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queueFamily_ = 0;
+  bool geometryShader_ = false;
   std::atomic<std::uint64_t> validationMessages_{0};
 };
 
