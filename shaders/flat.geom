@@ -1,8 +1,9 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// The alternative flat path, for FlatStrategy::GeometryStage only: the geometry stage sees the
-// whole triangle, so it computes the geometric normal and the centroid there. The default path
-// pulls the triangle in the vertex shader instead (facet.vert); docs/BENCHMARKS.md says why.
+// The flat variant's geometry stage (FlatStrategy::GeometryStage, the automatic choice on CPU
+// devices): it sees the whole triangle, so it computes the geometric normal and the centroid
+// and shades once per triangle. On GPUs the vertex shader pulls the triangle instead
+// (facet.vert); docs/BENCHMARKS.md has the measurements.
 
 #include "lighting.glsl"
 

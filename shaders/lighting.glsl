@@ -20,7 +20,7 @@ layout(constant_id = 3) const bool TWO_SIDED = false;
 // False when no material drawn by this pipeline has a specular term: the specular path is gone.
 layout(constant_id = 4) const bool SPECULAR = true;
 // Flat only: the triangle is assembled by the geometry stage (flat.geom) instead of being pulled
-// by the vertex shader. An alternative kept for measurement (docs/BENCHMARKS.md).
+// by the vertex shader: the faster way on lavapipe (docs/BENCHMARKS.md).
 layout(constant_id = 5) const bool FLAT_IN_GEOMETRY_STAGE = false;
 // One bit per light: set when its attenuation is not (1, 0, 0), so that a plain light skips the
 // distance and the division.
