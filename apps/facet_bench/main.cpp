@@ -33,7 +33,7 @@ std::vector<std::string> split(const std::string& text) {
   return parts;
 }
 
-// The lecture sphere of shared/tools/README.md, exactly as the peer renders it.
+// The lecture sphere of the peer (peer_gl.py beside this file), exactly as the peer renders it.
 facet::Scene lectureSphere(int segments) {
   facet::Scene scene;
   scene.camera.position = {0.0f, 0.0f, 3.0f};
