@@ -85,14 +85,8 @@ Options parse(int argc, char** argv) {
       options.size = {parseInt(arg, text.substr(0, x)), parseInt(arg, text.substr(x + 1))};
     } else if (arg == "-m" || arg == "--method") {
       const std::string text = value();
-      if (text == "flat")
-        options.method = facet::ShadingMethod::Flat;
-      else if (text == "gouraud")
-        options.method = facet::ShadingMethod::Gouraud;
-      else if (text == "phong")
-        options.method = facet::ShadingMethod::Phong;
-      else
-        badFlag(arg, text, "expected flat, gouraud or phong");
+      options.method = facet::parseShadingMethod(text);
+      if (!options.method) badFlag(arg, text, "expected flat, gouraud or phong");
     } else if (arg == "-f" || arg == "--format") {
       const std::string text = value();
       if (text == "rgba8")

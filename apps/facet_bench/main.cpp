@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -109,14 +110,8 @@ int run(int argc, char** argv) {
 
   const facet::Scene scene = lectureSphere(segments);
   for (const std::string& name : methods) {
-    facet::ShadingMethod method;
-    if (name == "flat")
-      method = facet::ShadingMethod::Flat;
-    else if (name == "gouraud")
-      method = facet::ShadingMethod::Gouraud;
-    else if (name == "phong")
-      method = facet::ShadingMethod::Phong;
-    else
+    const std::optional<facet::ShadingMethod> method = facet::parseShadingMethod(name);
+    if (!method)
       throw facet::InputError("<command line>", "--methods", name, "expected flat, gouraud, phong");
     for (int size : sizes) {
       facet::RendererOptions options;
@@ -129,7 +124,7 @@ int run(int argc, char** argv) {
           std::chrono::duration<double, std::milli>(Clock::now() - createStart).count();
       facet::RenderSettings settings;
       settings.width = settings.height = size;
-      settings.method = method;
+      settings.method = *method;
       const auto firstStart = Clock::now();
       renderer.render(scene, settings);
       const double firstMs =

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -21,6 +22,8 @@ enum class ShadingMethod : std::uint32_t {
   Phong = 2,    // per fragment, normal and position interpolated
 };
 const char* toString(ShadingMethod method);
+// The method named "flat", "gouraud" or "phong" (as toString writes it); empty for anything else.
+std::optional<ShadingMethod> parseShadingMethod(std::string_view name);
 
 // The frame a light's position and spot direction are given in (the lecture's "moving light
 // sources": with the object, with the camera, or fixed in the world).

@@ -25,6 +25,12 @@ const char* toString(ShadingMethod method) {
   return "<invalid ShadingMethod>";
 }
 
+std::optional<ShadingMethod> parseShadingMethod(std::string_view name) {
+  for (ShadingMethod method : {ShadingMethod::Flat, ShadingMethod::Gouraud, ShadingMethod::Phong})
+    if (name == toString(method)) return method;
+  return std::nullopt;
+}
+
 const char* toString(LightAttachment attachment) {
   switch (attachment) {
     case LightAttachment::World:
