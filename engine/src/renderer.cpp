@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "facet/errors.hpp"
 #include "gpu_layout.hpp"
 #include "pipeline_library.hpp"
+#include "renderer_internal.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 #include "vk/resources.hpp"
@@ -104,6 +106,22 @@ struct RenderTarget {
   vk::Buffer readback;
 };
 
+// Everything one frame in flight owns: while its fence is unsignalled nothing here may change.
+struct FrameSlot {
+  VkCommandBuffer commandBuffer = VK_NULL_HANDLE;  // freed with the pool
+  vk::Fence fence;
+  vk::Buffer frameBuffer;   // FrameData
+  vk::Buffer objectBuffer;  // one ObjectData slot of objectStride bytes per scene object
+  VkDescriptorSet frameSet = VK_NULL_HANDLE;
+  RenderTarget target;
+  // Keeps every mesh the frame draws alive (and its GPU copy out of the sweep) until it is done.
+  std::vector<std::shared_ptr<const Mesh>> meshesInUse;
+  FrameStats stats;
+  Clock::time_point submittedAt;
+  std::uint64_t id = 0;  // the frame it holds; 0 when free
+  bool readback = false;
+};
+
 struct DrawItem {
   std::uint32_t objectIndex;
   const GpuMesh* mesh;
@@ -139,6 +157,10 @@ struct Renderer::Impl {
                  options.onValidationMessage, geometryShaderWanted(options.flatStrategy)}),
         flatStrategy(resolve(options.flatStrategy, context)),
         pipelines(context, flatStrategy == FlatStrategy::GeometryStage) {
+    if (options.framesInFlight < 1 || options.framesInFlight > kMaxFramesInFlight)
+      throw InputError("<renderer options>", "framesInFlight",
+                       std::to_string(options.framesInFlight),
+                       "must be in [1, " + std::to_string(kMaxFramesInFlight) + "]");
     VkDevice device = context.device();
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -147,21 +169,23 @@ struct Renderer::Impl {
     FACET_VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
     commandPool = vk::CommandPool(device, pool);
 
-    VkCommandBufferAllocateInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    cmdInfo.commandPool = pool;
-    cmdInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    cmdInfo.commandBufferCount = 1;
-    FACET_VK_CHECK(vkAllocateCommandBuffers(device, &cmdInfo, &commandBuffer));
-
-    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence f = VK_NULL_HANDLE;
-    FACET_VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &f));
-    fence = vk::Fence(device, f);
-
-    frameBuffer = vk::Buffer(context, sizeof(gpu::FrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     objectStride = (sizeof(gpu::ObjectData) + alignment - 1) / alignment * alignment;
-    frameSet = allocateSet(pipelines.frameSetLayout());
+    slots.resize(static_cast<std::size_t>(options.framesInFlight));
+    for (FrameSlot& slot : slots) {
+      VkCommandBufferAllocateInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+      cmdInfo.commandPool = pool;
+      cmdInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+      cmdInfo.commandBufferCount = 1;
+      FACET_VK_CHECK(vkAllocateCommandBuffers(device, &cmdInfo, &slot.commandBuffer));
+      VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+      VkFence f = VK_NULL_HANDLE;
+      FACET_VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &f));
+      slot.fence = vk::Fence(device, f);
+      slot.frameBuffer =
+          vk::Buffer(context, sizeof(gpu::FrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+      slot.frameSet = allocateSet(pipelines.frameSetLayout());
+    }
   }
 
   ~Impl() {
@@ -199,10 +223,10 @@ struct Renderer::Impl {
   }
 
   // The object slot binding: a dynamic uniform buffer whose window is one ObjectData.
-  void writeObjectSlot() {
-    VkDescriptorBufferInfo info{objectBuffer.get(), 0, sizeof(gpu::ObjectData)};
+  void writeObjectSlot(const FrameSlot& slot) {
+    VkDescriptorBufferInfo info{slot.objectBuffer.get(), 0, sizeof(gpu::ObjectData)};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = frameSet;
+    write.dstSet = slot.frameSet;
     write.dstBinding = 1;
     write.descriptorCount = 1;
     write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
@@ -284,11 +308,12 @@ struct Renderer::Impl {
     return pool;
   }
 
-  void ensureTarget(const RenderSettings& settings) {
+  // Only called on a free slot, whose last frame is finished, so nothing waits here.
+  void ensureTarget(FrameSlot& slot, const RenderSettings& settings) {
+    RenderTarget& target = slot.target;
     if (target.width == settings.width && target.height == settings.height &&
         target.format == settings.format && target.color.get() != VK_NULL_HANDLE)
       return;
-    vkDeviceWaitIdle(context.device());
     const auto w = static_cast<std::uint32_t>(settings.width);
     const auto h = static_cast<std::uint32_t>(settings.height);
     const VkFormat format = vulkanFormat(settings.format);
@@ -314,14 +339,14 @@ struct Renderer::Impl {
                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT);
   }
 
-  void ensureObjectCapacity(std::size_t count) {
+  void ensureObjectCapacity(FrameSlot& slot, std::size_t count) {
     const VkDeviceSize needed = std::max<std::size_t>(count, 1) * objectStride;
-    if (objectBuffer.get() != VK_NULL_HANDLE && objectBuffer.size() >= needed) return;
-    vkDeviceWaitIdle(context.device());
-    objectBuffer = vk::Buffer(context, std::max<VkDeviceSize>(needed, 2 * objectBuffer.size()),
-                              VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-    writeStorage(frameSet, 0, frameBuffer, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
-    writeObjectSlot();
+    if (slot.objectBuffer.get() != VK_NULL_HANDLE && slot.objectBuffer.size() >= needed) return;
+    slot.objectBuffer =
+        vk::Buffer(context, std::max<VkDeviceSize>(needed, 2 * slot.objectBuffer.size()),
+                   VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    writeStorage(slot.frameSet, 0, slot.frameBuffer, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
+    writeObjectSlot(slot);
   }
 
   void checkSettings(const RenderSettings& settings) const {
@@ -334,12 +359,34 @@ struct Renderer::Impl {
                        "must be in [1, " + std::to_string(limit) + "] on " + context.deviceName());
   }
 
-  FrameStats frame(const Scene& scene, const RenderSettings& settings, Image* out) {
+  FrameSlot* freeSlot() {
+    for (FrameSlot& slot : slots)
+      if (slot.id == 0) return &slot;
+    return nullptr;
+  }
+
+  FrameSlot& slotOf(std::uint64_t id) {
+    for (FrameSlot& slot : slots)
+      if (slot.id == id && id != 0) return slot;
+    throw std::logic_error("frame " + std::to_string(id) + " was never submitted or is collected");
+  }
+
+  // Records and submits one frame into a free slot; returns at once. Everything the frame needs
+  // from `scene` is copied or held here, so the caller may change the scene straight away.
+  std::uint64_t submit(const Scene& scene, const RenderSettings& settings, bool readback,
+                       const detail::SubmitHooks* hooks) {
     checkSettings(settings);
     validateScene(scene, "<scene>");
+    FrameSlot* free = freeSlot();
+    if (free == nullptr)
+      throw std::logic_error("all " + std::to_string(slots.size()) +
+                             " frames in flight are uncollected; collect one first");
+    FrameSlot& slot = *free;
+    slot.meshesInUse.clear();
+    sweepMeshes();
     FrameStats stats;
-    ensureTarget(settings);
-    ensureObjectCapacity(scene.objects.size());
+    ensureTarget(slot, settings);
+    ensureObjectCapacity(slot, scene.objects.size());
 
     // Frame uniforms: projection and the lights in eye space.
     const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
@@ -369,12 +416,12 @@ struct Renderer::Impl {
       lightKinds |= lightKind(light) << (2 * i);
       if (light.attenuation != glm::vec3(1.0f, 0.0f, 0.0f)) lightAttenuated |= 1u << i;
     }
-    frameBuffer.write(&frameData, sizeof(frameData));
+    slot.frameBuffer.write(&frameData, sizeof(frameData));
 
     // Per-object data and the draw list: opaque in scene order, then translucent back to front.
     std::vector<DrawItem> opaque;
     std::vector<std::pair<float, DrawItem>> translucent;
-    auto* objects = static_cast<std::byte*>(objectBuffer.mapped());
+    auto* objects = static_cast<std::byte*>(slot.objectBuffer.mapped());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
       const Object& object = scene.objects[i];
       if (!object.mesh || object.mesh->indices.empty()) continue;
@@ -404,6 +451,7 @@ struct Renderer::Impl {
                                     ? 1u
                                     : 0u;
       DrawItem item{static_cast<std::uint32_t>(i), &upload(object.mesh), key};
+      slot.meshesInUse.push_back(object.mesh);
       stats.triangles += item.mesh->indexCount / 3;
       if (key.blend)
         translucent.emplace_back((modelView * glm::vec4(0, 0, 0, 1)).z, item);
@@ -425,29 +473,46 @@ struct Renderer::Impl {
     }
     stats.pipelineCreationMs = stats.pipelinesCreated ? msSince(compileStart) : 0.0;
 
-    record(scene, settings, draws, drawPipelines, out != nullptr);
+    record(slot, scene, settings, draws, drawPipelines, readback, hooks);
 
-    const auto gpuStart = Clock::now();
     VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cmdInfo.commandBuffer = commandBuffer;
+    cmdInfo.commandBuffer = slot.commandBuffer;
     VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     submit.commandBufferInfoCount = 1;
     submit.pCommandBufferInfos = &cmdInfo;
-    VkFence f = fence.get();
-    FACET_VK_CHECK(vkQueueSubmit2(context.queue(), 1, &submit, f));
+    if (hooks != nullptr) {
+      submit.waitSemaphoreInfoCount = static_cast<std::uint32_t>(hooks->waits.size());
+      submit.pWaitSemaphoreInfos = hooks->waits.data();
+      submit.signalSemaphoreInfoCount = static_cast<std::uint32_t>(hooks->signals.size());
+      submit.pSignalSemaphoreInfos = hooks->signals.data();
+    }
+    slot.submittedAt = Clock::now();
+    FACET_VK_CHECK(vkQueueSubmit2(context.queue(), 1, &submit, slot.fence.get()));
+    slot.stats = stats;
+    slot.readback = readback;
+    slot.id = ++lastId;
+    return slot.id;
+  }
+
+  // Waits for the frame, reads its image into `out` when it was submitted with read-back, and
+  // frees its slot.
+  FrameStats collect(std::uint64_t id, Image* out) {
+    FrameSlot& slot = slotOf(id);
+    VkFence f = slot.fence.get();
     const VkResult waited = vkWaitForFences(context.device(), 1, &f, VK_TRUE, UINT64_MAX);
     FACET_VK_CHECK(vkResetFences(context.device(), 1, &f));  // before a throw, for the next frame
+    slot.id = 0;
     FACET_VK_CHECK(waited);
-    sweepMeshes();
-    stats.gpuMs = msSince(gpuStart);
-
-    if (out != nullptr) {
+    FrameStats stats = slot.stats;
+    stats.gpuMs = msSince(slot.submittedAt);
+    if (out != nullptr && slot.readback) {
       const auto readStart = Clock::now();
-      out->width = settings.width;
-      out->height = settings.height;
-      out->format = settings.format;
-      const std::size_t values = static_cast<std::size_t>(settings.width) * settings.height * 4;
-      if (settings.format == OutputFormat::Rgba32F) {
+      const RenderTarget& target = slot.target;
+      out->width = target.width;
+      out->height = target.height;
+      out->format = target.format;
+      const std::size_t values = static_cast<std::size_t>(target.width) * target.height * 4;
+      if (target.format == OutputFormat::Rgba32F) {
         out->bytes.clear();
         out->floats.resize(values);
         std::memcpy(out->floats.data(), target.readback.mapped(), values * sizeof(float));
@@ -458,26 +523,34 @@ struct Renderer::Impl {
       }
       stats.readbackMs = msSince(readStart);
     }
+    slot.meshesInUse.clear();
     last = stats;
     return stats;
   }
 
-  void record(const Scene& scene, const RenderSettings& settings,
+  void waitAll() {
+    for (FrameSlot& slot : slots)
+      if (slot.id != 0) collect(slot.id, nullptr);
+  }
+
+  void record(FrameSlot& slot, const Scene& scene, const RenderSettings& settings,
               const std::vector<DrawItem>& draws, const std::vector<VkPipeline>& drawPipelines,
-              bool readback) {
-    VkCommandBuffer cmd = commandBuffer;
+              bool readback, const detail::SubmitHooks* hooks) {
+    const RenderTarget& target = slot.target;
+    VkCommandBuffer cmd = slot.commandBuffer;
     FACET_VK_CHECK(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     FACET_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
 
-    // The previous frame either copied the image out or (renderOnly) only wrote it.
-    imageBarrier(cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                 VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
-                 VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    // The slot's previous frame either copied the image out or (renderOnly) only wrote it.
+    imageBarrier(
+        cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+        VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
+        VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     imageBarrier(
         cmd, target.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
@@ -529,7 +602,7 @@ struct Renderer::Impl {
         bound = drawPipelines[i];
       }
       const auto objectOffset = static_cast<std::uint32_t>(item.objectIndex * objectStride);
-      const std::array<VkDescriptorSet, 2> sets = {frameSet, item.mesh->set};
+      const std::array<VkDescriptorSet, 2> sets = {slot.frameSet, item.mesh->set};
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 2,
                               sets.data(), 1, &objectOffset);
       if (item.key.method == static_cast<std::uint32_t>(ShadingMethod::Flat) &&
@@ -543,12 +616,16 @@ struct Renderer::Impl {
     }
     vkCmdEndRendering(cmd);
 
-    if (readback) {
+    const bool hooked = hooks != nullptr && hooks->afterRendering;
+    if (readback || hooked) {
       imageBarrier(cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT,
                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                    VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    }
+    if (hooked) hooks->afterRendering(cmd, target.color.get(), extent);
+    if (readback) {
       VkBufferImageCopy region{};
       region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
       region.imageExtent = {extent.width, extent.height, 1};
@@ -571,16 +648,12 @@ struct Renderer::Impl {
   FlatStrategy flatStrategy;  // resolved: never Automatic
   PipelineLibrary pipelines;
   vk::CommandPool commandPool;
-  VkCommandBuffer commandBuffer = VK_NULL_HANDLE;  // freed with the pool
-  vk::Fence fence;
   std::vector<vk::DescriptorPool> descriptorPools;
   std::unordered_map<VkDescriptorSet, VkDescriptorPool> setPools;
-  VkDescriptorSet frameSet = VK_NULL_HANDLE;
-  vk::Buffer frameBuffer;
-  vk::Buffer objectBuffer;  // one ObjectData slot of objectStride bytes per scene object
   VkDeviceSize objectStride = 0;
   std::unordered_map<const Mesh*, GpuMesh> meshes;
-  RenderTarget target;
+  std::vector<FrameSlot> slots;  // after the pools and meshes: destroyed first
+  std::uint64_t lastId = 0;
   FrameStats last;
 };
 
@@ -591,18 +664,44 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 Image Renderer::render(const Scene& scene, const RenderSettings& settings) {
   Image image;
-  impl_->frame(scene, settings, &image);
+  impl_->collect(impl_->submit(scene, settings, true, nullptr), &image);
   return image;
 }
 
 FrameStats Renderer::renderOnly(const Scene& scene, const RenderSettings& settings) {
-  return impl_->frame(scene, settings, nullptr);
+  return impl_->collect(impl_->submit(scene, settings, false, nullptr), nullptr);
+}
+
+FrameId Renderer::submit(const Scene& scene, const RenderSettings& settings) {
+  return impl_->submit(scene, settings, true, nullptr);
+}
+
+Image Renderer::collect(FrameId frame) {
+  Image image;
+  impl_->collect(frame, &image);
+  return image;
+}
+
+bool Renderer::hasFreeFrame() const {
+  for (const FrameSlot& slot : impl_->slots)
+    if (slot.id == 0) return true;
+  return false;
+}
+
+int Renderer::framesInFlight() const {
+  return static_cast<int>(impl_->slots.size());
+}
+
+void Renderer::waitIdle() {
+  impl_->waitAll();
 }
 
 const FrameStats& Renderer::lastFrameStats() const {
   return impl_->last;
 }
-FlatStrategy Renderer::flatStrategy() const { return impl_->flatStrategy; }
+FlatStrategy Renderer::flatStrategy() const {
+  return impl_->flatStrategy;
+}
 std::string Renderer::deviceName() const {
   return impl_->context.deviceName();
 }
@@ -615,5 +714,23 @@ int Renderer::cachedPipelineCount() const {
 int Renderer::maxImageDimension() const {
   return static_cast<int>(impl_->context.properties().limits.maxImageDimension2D);
 }
+
+namespace detail {
+
+const vk::Context& RendererAccess::context(const Renderer& renderer) {
+  return renderer.impl_->context;
+}
+
+FrameId RendererAccess::submit(Renderer& renderer, const Scene& scene,
+                               const RenderSettings& settings, bool readback,
+                               const SubmitHooks& hooks) {
+  return renderer.impl_->submit(scene, settings, readback, &hooks);
+}
+
+FrameStats RendererAccess::wait(Renderer& renderer, FrameId frame) {
+  return renderer.impl_->collect(frame, nullptr);
+}
+
+}  // namespace detail
 
 }  // namespace facet

@@ -32,6 +32,8 @@ struct RendererOptions {
   bool printDevice = false;
   // docs/BENCHMARKS.md has the figures behind the automatic choice.
   FlatStrategy flatStrategy = FlatStrategy::Automatic;
+  // Frames that may be submitted and not yet collected (see Renderer::submit).
+  int framesInFlight = 2;
   std::function<void(const std::string&)> onValidationMessage;
 };
 
@@ -42,14 +44,24 @@ struct RenderSettings {
   std::optional<ShadingMethod> method;  // overrides every object's method when set
 };
 
+constexpr int kMaxFramesInFlight = 8;
+
+// A frame submitted to the device and not yet collected; 0 is never a frame.
+using FrameId = std::uint64_t;
+
 // What one call to render() did, for benchmarks and the tools' reports.
 struct FrameStats {
   double pipelineCreationMs = 0.0;  // pipelines built by this frame (0 once they are cached)
-  double gpuMs = 0.0;               // submit to fence, without read-back
+  double gpuMs = 0.0;               // submit to the end of the wait for it, without read-back
   double readbackMs = 0.0;
   int pipelinesCreated = 0;
   std::uint64_t triangles = 0;
 };
+
+class Renderer;
+namespace detail {
+struct RendererAccess;  // engine-internal (renderer_internal.hpp)
+}
 
 class Renderer {
  public:
@@ -66,6 +78,18 @@ class Renderer {
   FrameStats renderOnly(const Scene& scene, const RenderSettings& settings);
   const FrameStats& lastFrameStats() const;
 
+  // Frames in flight: submit() records and submits a frame and returns without waiting, so the
+  // caller can prepare the next one (or encode the last) while the device renders. Everything the
+  // frame needs from the scene is copied or held by then, so the scene may change at once. Up to
+  // framesInFlight() frames may be uncollected; one more is a std::logic_error. collect() waits
+  // for a frame and reads its image back; frames may be collected in any order.
+  FrameId submit(const Scene& scene, const RenderSettings& settings);
+  Image collect(FrameId frame);
+  bool hasFreeFrame() const;
+  int framesInFlight() const;
+  // Waits for every uncollected frame and drops their images.
+  void waitIdle();
+
   std::string deviceName() const;
   FlatStrategy flatStrategy() const;  // the strategy in use (never Automatic)
   std::uint64_t validationMessageCount() const;
@@ -76,6 +100,7 @@ class Renderer {
   struct Impl;
 
  private:
+  friend struct detail::RendererAccess;
   std::unique_ptr<Impl> impl_;
 };
 
