@@ -154,7 +154,8 @@ static FlatStrategy resolve(FlatStrategy requested, const vk::Context& context) 
 struct Renderer::Impl {
   explicit Impl(const RendererOptions& options)
       : context({options.validation, options.device, options.printDevice,
-                 options.onValidationMessage, geometryShaderWanted(options.flatStrategy)}),
+                 options.onValidationMessage, geometryShaderWanted(options.flatStrategy),
+                 options.instanceExtensions, options.canPresent}),
         flatStrategy(resolve(options.flatStrategy, context)),
         pipelines(context, flatStrategy == FlatStrategy::GeometryStage) {
     if (options.framesInFlight < 1 || options.framesInFlight > kMaxFramesInFlight)

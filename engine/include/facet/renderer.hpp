@@ -8,9 +8,15 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "facet/image.hpp"
 #include "facet/scene.hpp"
+
+// The two Vulkan handles RendererOptions names, declared exactly as <vulkan/vulkan.h> does so that
+// headless users need not include it.
+typedef struct VkInstance_T* VkInstance;
+typedef struct VkPhysicalDevice_T* VkPhysicalDevice;
 
 namespace facet {
 
@@ -35,6 +41,13 @@ struct RendererOptions {
   // Frames that may be submitted and not yet collected (see Renderer::submit).
   int framesInFlight = 2;
   std::function<void(const std::string&)> onValidationMessage;
+  // For a window (facet/presenter.hpp); headless use leaves both empty. The instance extensions
+  // the window system needs (glfwGetRequiredInstanceExtensions), and a test of whether a queue
+  // family can present to it (glfwGetPhysicalDevicePresentationSupport). With `canPresent` set
+  // the device gets VK_KHR_swapchain and a graphics queue family that passes the test, or the
+  // constructor throws DeviceError.
+  std::vector<std::string> instanceExtensions;
+  std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t queueFamily)> canPresent;
 };
 
 struct RenderSettings {

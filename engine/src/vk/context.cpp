@@ -23,6 +23,26 @@ bool hasLayer(const char* name) {
   return false;
 }
 
+bool hasInstanceExtension(const std::string& name) {
+  std::uint32_t count = 0;
+  vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> extensions(count);
+  vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data());
+  for (const auto& extension : extensions)
+    if (name == extension.extensionName) return true;
+  return false;
+}
+
+bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
+  std::uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> extensions(count);
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
+  for (const auto& extension : extensions)
+    if (std::strcmp(extension.extensionName, name) == 0) return true;
+  return false;
+}
+
 const char* typeName(VkPhysicalDeviceType type) {
   switch (type) {
     case VK_PHYSICAL_DEVICE_TYPE_CPU:
@@ -78,6 +98,12 @@ Context::Context(const ContextOptions& options) : options_(options) {
     extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
     info.pNext = &features;  // also reports on vkCreateInstance / vkDestroyInstance
   }
+  for (const std::string& extension : options_.instanceExtensions) {
+    if (!hasInstanceExtension(extension))
+      throw DeviceError("the Vulkan driver lacks the instance extension " + extension +
+                        " that the window system needs");
+    extensions.push_back(extension.c_str());
+  }
   info.enabledLayerCount = static_cast<std::uint32_t>(layers.size());
   info.ppEnabledLayerNames = layers.data();
   info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
@@ -105,13 +131,21 @@ Context::Context(const ContextOptions& options) : options_(options) {
   vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice_, &familyCount, families.data());
   bool found = false;
   for (std::uint32_t i = 0; i < familyCount; ++i) {
-    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
+    const bool presents =
+        !options_.canPresent || options_.canPresent(instance_, physicalDevice_, i);
+    if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && presents) {
       queueFamily_ = i;
       found = true;
       break;
     }
   }
-  if (!found) throw DeviceError(deviceName() + " has no graphics queue");
+  if (!found)
+    throw DeviceError(deviceName() + (options_.canPresent
+                                          ? " has no graphics queue that can present to the display"
+                                          : " has no graphics queue"));
+  const char* swapchainExtension = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+  if (options_.canPresent && !hasDeviceExtension(physicalDevice_, swapchainExtension))
+    throw DeviceError(deviceName() + " lacks " + swapchainExtension);
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -137,6 +171,10 @@ Context::Context(const ContextOptions& options) : options_(options) {
   deviceInfo.pNext = &deviceFeatures;
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
+  if (options_.canPresent) {
+    deviceInfo.enabledExtensionCount = 1;
+    deviceInfo.ppEnabledExtensionNames = &swapchainExtension;
+  }
   FACET_VK_CHECK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_));
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 }

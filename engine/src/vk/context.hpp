@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -18,6 +19,11 @@ struct ContextOptions {
   std::function<void(const std::string&)> onValidationMessage;
   enum class Feature { Off, IfAvailable, Required };
   Feature geometryShader = Feature::Off;  // Required: DeviceError when the device lacks it
+  // Presentation (a window): extra instance extensions (the window system's surface ones), and
+  // when `canPresent` is set, VK_KHR_swapchain on the device and a graphics queue family for
+  // which it returns true. Headless use leaves both empty.
+  std::vector<std::string> instanceExtensions;
+  std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t family)> canPresent;
 };
 
 class Context {
@@ -38,6 +44,7 @@ class Context {
   std::string deviceName() const { return properties_.deviceName; }
   std::uint64_t validationMessageCount() const { return validationMessages_.load(); }
   bool geometryShaderEnabled() const { return geometryShader_; }
+  bool presentationEnabled() const { return static_cast<bool>(options_.canPresent); }
   bool isCpuDevice() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
 
   // A memory type index with all of `required` (and `preferred` too where one exists).

@@ -54,5 +54,37 @@ using BufferHandle = DeviceHandle<VkBuffer, vkDestroyBuffer>;
 using ImageHandle = DeviceHandle<VkImage, vkDestroyImage>;
 using ImageView = DeviceHandle<VkImageView, vkDestroyImageView>;
 using DeviceMemory = DeviceHandle<VkDeviceMemory, vkFreeMemory>;
+using Swapchain = DeviceHandle<VkSwapchainKHR, vkDestroySwapchainKHR>;
+
+// The same for the one kind of object the instance owns directly: a window's surface.
+class Surface {
+ public:
+  Surface() = default;
+  Surface(VkInstance instance, VkSurfaceKHR surface) noexcept
+      : instance_(instance), surface_(surface) {}
+  ~Surface() { reset(); }
+  Surface(const Surface&) = delete;
+  Surface& operator=(const Surface&) = delete;
+  Surface(Surface&& other) noexcept
+      : instance_(other.instance_), surface_(std::exchange(other.surface_, VK_NULL_HANDLE)) {}
+  Surface& operator=(Surface&& other) noexcept {
+    if (this != &other) {
+      reset();
+      instance_ = other.instance_;
+      surface_ = std::exchange(other.surface_, VK_NULL_HANDLE);
+    }
+    return *this;
+  }
+
+  VkSurfaceKHR get() const noexcept { return surface_; }
+  void reset() noexcept {
+    if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_, surface_, nullptr);
+    surface_ = VK_NULL_HANDLE;
+  }
+
+ private:
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+};
 
 }  // namespace facet::vk
