@@ -335,6 +335,9 @@ class ScriptPlayer {
           throw WindowSystemError(source_ + ": line " + std::to_string(event.line) +
                                   ": the window system did not resize the window to " +
                                   std::to_string(w) + "x" + std::to_string(h));
+        // The size is the server's now; its event may still be on the way to the callback.
+        glfwGetFramebufferSize(window, &viewer.framebufferWidth, &viewer.framebufferHeight);
+        viewer.presenter->resize(viewer.framebufferWidth, viewer.framebufferHeight);
         break;
       }
       case Kind::Minimise:

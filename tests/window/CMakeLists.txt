@@ -1,0 +1,47 @@
+# The window: facet_view under Xvfb (xvfb-run, Debian's xvfb and xauth), driven by scripts, its
+# screenshots compared with the headless renderer and the CPU reference. Each test starts its own
+# X server; RESOURCE_LOCK keeps them from racing for a display number under ctest -j.
+find_program(XVFB_RUN xvfb-run)
+if(NOT XVFB_RUN)
+  message(WARNING "xvfb-run not found (Debian: xvfb, xauth): the window tests are not built")
+  return()
+endif()
+
+add_executable(facet_window_tests window_test.cpp ../support/gpu_test.cpp
+                                  ../support/image_compare.cpp)
+target_include_directories(facet_window_tests PRIVATE ../support)
+target_link_libraries(facet_window_tests PRIVATE facet::engine facet_oracle facet_warnings
+                                                 GTest::gtest GTest::gtest_main)
+target_compile_definitions(facet_window_tests PRIVATE
+  FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FACET_VIEW_BINARY="$<TARGET_FILE:facet_view>"
+  FACET_XVFB_RUN="${XVFB_RUN}")
+add_dependencies(facet_window_tests facet_view)
+gtest_discover_tests(facet_window_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS window RESOURCE_LOCK xvfb TIMEOUT 120)
+
+# The viewer as a user meets it: help, exit codes and messages.
+set(expect "${PROJECT_SOURCE_DIR}/tests/cli/expect.sh")
+set(view $<TARGET_FILE:facet_view>)
+set(xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -nolisten tcp")
+function(facet_view_test name code pattern)
+  add_test(NAME view.${name} COMMAND "${expect}" ${code} "${pattern}" -- ${ARGN})
+  set_tests_properties(view.${name} PROPERTIES LABELS window RESOURCE_LOCK xvfb)
+endfunction()
+
+facet_view_test(Help 0 "usage: facet_view" ${view} --help)
+facet_view_test(HelpListsTheControls 0 "left drag +orbit the camera" ${view} --help)
+facet_view_test(NoDisplayIsExitThree 3 "cannot open the display"
+                env -u DISPLAY -u WAYLAND_DISPLAY ${view})
+facet_view_test(MissingSceneNamesIt 2 "no-such-scene\\.json" ${view} no-such-scene.json)
+facet_view_test(UnknownOption 2 "--frobnicate" ${view} --frobnicate)
+facet_view_test(MissingScriptNamesIt 2 "no-such-script\\.txt: file" ${view} --script
+                no-such-script.txt)
+facet_view_test(BadScriptNamesFileAndLine 2 "bad_script\\.txt: line 3 = wiggle 1 2: unknown command"
+                ${view} --script ${CMAKE_CURRENT_SOURCE_DIR}/bad_script.txt)
+facet_view_test(UnknownKeyInScript 2 "unknown_key\\.txt: line 1 = key f13: no key is named"
+                ${view} --script ${CMAKE_CURRENT_SOURCE_DIR}/unknown_key.txt)
+facet_view_test(UnknownDeviceIsExitOne 1 "no device name contains"
+                ${xvfb} ${view} --device "no such gpu" --frames 1)
+facet_view_test(RunsForSomeFrames 0 "5 frames presented, 0 skipped"
+                ${xvfb} ${view} --validation --size 64x48 --frames 5)

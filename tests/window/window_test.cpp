@@ -1,0 +1,323 @@
+// The real window under Xvfb: facet_view plays a script (key presses, drags, resizes, a
+// minimise), writes each presented frame as read back from the swapchain, and the scene it drew
+// beside it. Each screenshot must be the headless renderer's image of that scene, byte for byte
+// (the swapchain is UNORM and the blit is 1:1), and must match the CPU reference with the
+// suite's tolerances; each key must have done what it says to the scene. Validation is on in
+// the window (any message fails the run) and in this process's headless renders.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "facet/scene_loader.hpp"
+#include "gpu_test.hpp"
+
+namespace facet::test {
+namespace {
+
+struct ViewerRun {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr
+  std::filesystem::path dir;
+};
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs facet_view in a fresh X server of its own with `script`; `extra` are more arguments.
+ViewerRun runViewer(const std::string& script, const std::string& extra = "") {
+  ViewerRun run;
+  run.dir = std::filesystem::current_path() / "window-runs" / currentTestName();
+  std::filesystem::remove_all(run.dir);
+  std::filesystem::create_directories(run.dir);
+  const std::filesystem::path scriptPath = run.dir / "script.txt";
+  std::ofstream(scriptPath) << script;
+  // A server number of our own to start from: parallel runs need not race for the same one.
+  const int server = 90 + static_cast<int>(::getpid() % 800);
+  const std::string command = std::string(FACET_XVFB_RUN) + " -a -n " + std::to_string(server) +
+                              " -s '-screen 0 1280x1024x24 -nolisten tcp' " +
+                              quoted(FACET_VIEW_BINARY) + " --validation --script " +
+                              quoted(scriptPath.string()) + " --output-dir " +
+                              quoted(run.dir.string()) + " " + extra + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[4096];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, got);
+  const int status = ::pclose(pipe);
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+// A screenshot and the scene the window drew for it.
+struct Shot {
+  Image image;
+  Scene scene;
+};
+
+Shot loadShot(const ViewerRun& run, const std::string& name) {
+  Shot shot;
+  shot.image = readImage(run.dir / (name + ".png"));
+  shot.scene = loadSceneFile(run.dir / (name + ".json"));
+  return shot;
+}
+
+long long countOf(const std::string& output, const std::string& pattern) {
+  std::smatch match;
+  if (!std::regex_search(output, match, std::regex(pattern))) return -1;
+  return std::stoll(match[1].str());
+}
+
+std::size_t differingPixels(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return static_cast<std::size_t>(-1);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < a.bytes.size(); i += 4)
+    if (a.bytes[i] != b.bytes[i] || a.bytes[i + 1] != b.bytes[i + 1] ||
+        a.bytes[i + 2] != b.bytes[i + 2] || a.bytes[i + 3] != b.bytes[i + 3])
+      ++count;
+  return count;
+}
+
+glm::dvec3 eyeSpacePosition(const Scene& scene, std::size_t light) {
+  const EyeSpaceLight eye = toEyeSpace(scene, scene.lights.at(light));
+  return glm::dvec3(eye.position);
+}
+
+glm::dvec3 worldPosition(const Scene& scene, std::size_t light) {
+  const glm::dvec4 eye = toEyeSpace(scene, scene.lights.at(light)).position;
+  return glm::dvec3(glm::inverse(glm::dmat4(scene.camera.view())) * eye);
+}
+
+// The CPU reference, with the pixels on a spot light's cone boundary counted as edge pixels.
+// The shading model is discontinuous there (inside the cutoff the light counts, outside it does
+// not), so a pixel centre within float rounding of the cone goes either way, exactly as a pixel
+// centre on a triangle edge does. Such a pixel is one whose reference value changes when the
+// cutoff moves by 0.02 degrees either way.
+oracle::ReferenceImage referenceWithConeBoundaries(const Scene& scene, int width, int height) {
+  oracle::ReferenceImage expected = oracle::renderReference(scene, width, height);
+  for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+    if (!scene.lights[l].spot()) continue;
+    for (const float delta : {-0.02f, 0.02f}) {
+      Scene nudged = scene;
+      nudged.lights[l].spotCutoffDegrees =
+          std::clamp(nudged.lights[l].spotCutoffDegrees + delta, 0.0f, 90.0f);
+      const oracle::ReferenceImage other = oracle::renderReference(nudged, width, height);
+      for (std::size_t i = 0; i < expected.nearEdge.size(); ++i)
+        for (std::size_t c = 0; c < 4; ++c)
+          if (other.rgba8[i * 4 + c] != expected.rgba8[i * 4 + c]) expected.nearEdge[i] = 1;
+    }
+  }
+  return expected;
+}
+
+class WindowTest : public GpuTest {
+ protected:
+  // The window's frame against the headless renderer's image of the same scene and size, and
+  // against the CPU reference.
+  void expectHeadlessAndReference(const Shot& shot, const std::string& name) {
+    SCOPED_TRACE(name);
+    ASSERT_GT(shot.image.width, 0);
+    const Image headless = render(shot.scene, shot.image.width, shot.image.height);
+    EXPECT_EQ(differingPixels(shot.image, headless), 0u)
+        << "the window's frame differs from the headless image of the same scene";
+    const oracle::ReferenceImage expected =
+        referenceWithConeBoundaries(shot.scene, shot.image.width, shot.image.height);
+    EXPECT_TRUE(matchesReference(shot.image, expected));
+    // The cone-boundary allowance covers a thin curve, not the picture.
+    const oracle::ReferenceImage plain =
+        oracle::renderReference(shot.scene, shot.image.width, shot.image.height);
+    const auto edges = [](const oracle::ReferenceImage& r) {
+      return std::count(r.nearEdge.begin(), r.nearEdge.end(), std::uint8_t{1});
+    };
+    EXPECT_LE(edges(expected) - edges(plain), 2 * (shot.image.width + shot.image.height))
+        << "pixels on a spot light's cone boundary";
+  }
+
+  void expectCleanRun(const ViewerRun& run) {
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_EQ(run.output.find("validation"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("screenshots read from the swapchain"), std::string::npos)
+        << run.output;
+  }
+};
+
+TEST_F(WindowTest, SwitchingMethodsByKeyDrawsWhatTheHeadlessRendererDraws) {
+  const ViewerRun run = runViewer(
+      "wait 2\n"
+      "screenshot own\n"
+      "key f\nscreenshot flat\n"
+      "key g\nscreenshot gouraud\n"
+      "key p\nscreenshot phong\n"
+      "key 0\nscreenshot own_again\n",
+      "--size 160x96");
+  expectCleanRun(run);
+  const Scene initial = defaultScene();
+  const Shot own = loadShot(run, "own");
+  const Shot flat = loadShot(run, "flat");
+  const Shot gouraud = loadShot(run, "gouraud");
+  const Shot phong = loadShot(run, "phong");
+  const Shot ownAgain = loadShot(run, "own_again");
+  for (const auto& [shot, name] : {std::pair{&own, "own"},
+                                   {&flat, "flat"},
+                                   {&gouraud, "gouraud"},
+                                   {&phong, "phong"},
+                                   {&ownAgain, "own_again"}}) {
+    EXPECT_EQ(shot->image.width, 160);
+    EXPECT_EQ(shot->image.height, 96);
+    expectHeadlessAndReference(*shot, name);
+  }
+  // What each key did to the scene: every object's method, and nothing else changed.
+  ASSERT_EQ(flat.scene.objects.size(), initial.objects.size());
+  for (std::size_t i = 0; i < initial.objects.size(); ++i) {
+    EXPECT_EQ(own.scene.objects[i].method, initial.objects[i].method);
+    EXPECT_EQ(flat.scene.objects[i].method, ShadingMethod::Flat);
+    EXPECT_EQ(gouraud.scene.objects[i].method, ShadingMethod::Gouraud);
+    EXPECT_EQ(phong.scene.objects[i].method, ShadingMethod::Phong);
+    EXPECT_EQ(ownAgain.scene.objects[i].method, initial.objects[i].method);
+    EXPECT_EQ(flat.scene.objects[i].model, initial.objects[i].model);
+  }
+  // The three methods look different (the default scene is made to show it) ...
+  EXPECT_GT(differingPixels(flat.image, gouraud.image), 200u);
+  EXPECT_GT(differingPixels(gouraud.image, phong.image), 200u);
+  EXPECT_GT(differingPixels(flat.image, phong.image), 200u);
+  // ... and going back to the scene's own methods gives the first frame again.
+  EXPECT_EQ(differingPixels(own.image, ownAgain.image), 0u);
+}
+
+// The lecture's cases: a light fixed in the world while the camera moves, a light moving alone,
+// a light carried by the camera, and a light carried by an object.
+TEST_F(WindowTest, LightMovedAndReattachedByScriptMatchesTheHeadlessRenderer) {
+  const ViewerRun run = runViewer(
+      "key p\nwait 1\nscreenshot start\n"
+      "key m\n"  // the mouse moves the light (light 1, the spot)
+      "drag 50 0\nscreenshot light_swung\n"
+      "key a\n"         // light 1 now rides on the camera ...
+      "key m\nkey m\n"  // ... and the mouse moves the camera
+      "drag -60 10\nscreenshot camera_orbited\n"
+      "key a\n"         // light 1 now rides on the selected object
+      "key m\nkey m\n"  // the mouse moves that object
+      "drag 80 0\npan 10 -5\nscreenshot object_moved\n",
+      "--size 160x96");
+  expectCleanRun(run);
+  const Shot start = loadShot(run, "start");
+  const Shot swung = loadShot(run, "light_swung");
+  const Shot orbited = loadShot(run, "camera_orbited");
+  const Shot moved = loadShot(run, "object_moved");
+  for (const auto& [shot, name] : {std::pair{&start, "start"},
+                                   {&swung, "light_swung"},
+                                   {&orbited, "camera_orbited"},
+                                   {&moved, "object_moved"}})
+    expectHeadlessAndReference(*shot, name);
+
+  // Swinging the light: it turned about the camera's target (same distance), the camera and
+  // the objects stayed, the picture changed.
+  const glm::dvec3 target(start.scene.camera.target);
+  const glm::dvec3 before = worldPosition(start.scene, 0);
+  const glm::dvec3 after = worldPosition(swung.scene, 0);
+  EXPECT_GT(glm::length(after - before), 0.5);
+  EXPECT_NEAR(glm::length(after - target), glm::length(before - target), 1e-4);
+  EXPECT_EQ(swung.scene.camera.position, start.scene.camera.position);
+  EXPECT_EQ(swung.scene.lights[0].attachment, LightAttachment::World);
+  EXPECT_GT(differingPixels(start.image, swung.image), 100u);
+
+  // On the camera: the orbit moved the camera, and the light kept its place in eye space.
+  EXPECT_EQ(orbited.scene.lights[0].attachment, LightAttachment::Camera);
+  EXPECT_NE(orbited.scene.camera.position, swung.scene.camera.position);
+  const glm::dvec3 eyeBefore = eyeSpacePosition(swung.scene, 0);
+  const glm::dvec3 eyeAfter = eyeSpacePosition(orbited.scene, 0);
+  EXPECT_NEAR(glm::length(eyeAfter - eyeBefore), 0.0, 1e-4);
+  // The second light stayed in the world.
+  EXPECT_NEAR(glm::length(worldPosition(orbited.scene, 1) - worldPosition(swung.scene, 1)), 0.0,
+              1e-4);
+
+  // On the object: attaching did not move the light; moving the object carried it along.
+  const Light& carried = moved.scene.lights[0];
+  ASSERT_EQ(carried.attachment, LightAttachment::Node);
+  const Object& object = moved.scene.objects.at(static_cast<std::size_t>(carried.node));
+  EXPECT_NE(object.model, orbited.scene.objects[static_cast<std::size_t>(carried.node)].model);
+  const glm::dvec4 local =
+      glm::inverse(glm::dmat4(object.model)) * glm::dvec4(worldPosition(moved.scene, 0), 1.0);
+  EXPECT_NEAR(glm::length(glm::dvec3(local) - glm::dvec3(carried.position)), 0.0, 1e-4);
+  const glm::dmat4 objectBefore(
+      orbited.scene.objects[static_cast<std::size_t>(carried.node)].model);
+  const glm::dvec3 attachedAt(glm::inverse(objectBefore) *
+                              glm::dvec4(worldPosition(orbited.scene, 0), 1.0));
+  EXPECT_NEAR(glm::length(attachedAt - glm::dvec3(carried.position)), 0.0, 1e-3)
+      << "the light is where it was attached, in the object's frame";
+}
+
+TEST_F(WindowTest, SwitchesForFacesTranslucencyTessellationAndShininess) {
+  const ViewerRun run = runViewer(
+      "key p\nwait 1\nscreenshot start\n"
+      "key b\nkey t\nkey x\nkey =\nkey ]\nscreenshot switched\n"
+      "key -\nkey -\nscreenshot coarse\n",
+      "--size 160x96");
+  expectCleanRun(run);
+  const Shot start = loadShot(run, "start");
+  const Shot switched = loadShot(run, "switched");
+  const Shot coarse = loadShot(run, "coarse");
+  expectHeadlessAndReference(start, "start");
+  expectHeadlessAndReference(switched, "switched");
+  expectHeadlessAndReference(coarse, "coarse");
+
+  const Scene initial = defaultScene();
+  const std::size_t selected = 1;  // the first object that is not the floor
+  for (std::size_t i = 0; i < initial.objects.size(); ++i) {
+    const Object& o = switched.scene.objects[i];
+    EXPECT_EQ(o.cull, CullMode::Back);
+    EXPECT_TRUE(o.twoSided);
+    EXPECT_EQ(o.material.diffuse.a, i == selected ? 0.5f : initial.objects[i].material.diffuse.a);
+    EXPECT_EQ(o.material.shininess, i == selected ? 2.0f * initial.objects[i].material.shininess
+                                                  : initial.objects[i].material.shininess);
+  }
+  const Shape& sphere = initial.objects[selected].shape;
+  EXPECT_EQ(switched.scene.objects[selected].shape.segments, 2 * sphere.segments);
+  EXPECT_EQ(switched.scene.objects[selected].shape.rings, 2 * sphere.rings);
+  EXPECT_EQ(switched.scene.objects[2].shape.level, 2 * initial.objects[2].shape.level);
+  EXPECT_EQ(coarse.scene.objects[selected].shape.segments, sphere.segments / 2);
+  EXPECT_EQ(coarse.scene.objects[2].shape.level, initial.objects[2].shape.level / 2);
+  EXPECT_GT(differingPixels(start.image, switched.image), 200u);
+}
+
+TEST_F(WindowTest, ResizeAndMinimiseRecreateTheSwapchainWithoutAMessage) {
+  const ViewerRun run = runViewer(
+      "key g\nwait 2\nscreenshot before\n"
+      "resize 200 80\nwait 2\nscreenshot resized\n"
+      "minimise\nwait 4\nrestore\nwait 2\nscreenshot restored\n"
+      "resize 96 120\nscreenshot resized_again\n",
+      "--size 160x96 " + quoted(FACET_SOURCE_DIR "/scenes/lecture_sphere.json"));
+  expectCleanRun(run);
+  const Shot before = loadShot(run, "before");
+  const Shot resized = loadShot(run, "resized");
+  const Shot restored = loadShot(run, "restored");
+  const Shot again = loadShot(run, "resized_again");
+  EXPECT_EQ(before.image.width, 160);
+  EXPECT_EQ(before.image.height, 96);
+  EXPECT_EQ(resized.image.width, 200);
+  EXPECT_EQ(resized.image.height, 80);
+  EXPECT_EQ(restored.image.width, 200);
+  EXPECT_EQ(again.image.width, 96);
+  EXPECT_EQ(again.image.height, 120);
+  for (const auto& [shot, name] : {std::pair{&before, "before"},
+                                   {&resized, "resized"},
+                                   {&restored, "restored"},
+                                   {&again, "resized_again"}})
+    expectHeadlessAndReference(*shot, name);
+  EXPECT_EQ(differingPixels(resized.image, restored.image), 0u);
+  // One swapchain at the start and one per size; frames were skipped while minimised.
+  EXPECT_GE(countOf(run.output, R"(([0-9]+) swapchain\(s\) created)"), 3) << run.output;
+  EXPECT_GE(countOf(run.output, R"(([0-9]+) skipped while minimised)"), 4) << run.output;
+}
+
+}  // namespace
+}  // namespace facet::test
