@@ -12,7 +12,7 @@ packages=(
   libglfw3-dev libtinygltf-dev                  # windowed demo, glTF
   libopenimageio-dev                            # image output
   libgtest-dev                                  # test suite
-  xvfb                                          # window tests on a machine without a display
+  xvfb xauth                                    # window tests on a machine without a display
   python3                                       # benchmark driver
 )
 
