@@ -36,7 +36,8 @@ constexpr Binding kBindings[] = {
     {GLFW_KEY_UP, "up", Command::Control, Action::StepUp, "the same"},
     {GLFW_KEY_DOWN, "down", Command::Control, Action::StepDown, "the same"},
     {GLFW_KEY_PAGE_UP, "pageup", Command::Control, Action::Nearer,
-     "nearer (as the wheel): camera zoom, light or object towards the camera's target"},
+     "nearer (as the wheel): camera zoom; light towards the camera's target; object towards the "
+     "camera"},
     {GLFW_KEY_PAGE_DOWN, "pagedown", Command::Control, Action::Farther, "farther"},
     {GLFW_KEY_R, "r", Command::Control, Action::Reset, "reset everything to the scene file"},
     {GLFW_KEY_S, "s", Command::Screenshot, Action::Reset,

@@ -473,6 +473,7 @@ int run(int argc, char** argv) {
   long long presented = 0;
   long long skipped = 0;
   double lastTitle = -1.0;
+  std::string title;
   while (!viewer.quit && glfwWindowShouldClose(window.handle) != GLFW_TRUE) {
     glfwPollEvents();
     if (script && !script->play(viewer)) break;
@@ -508,9 +509,8 @@ int run(int argc, char** argv) {
       const std::string line = viewer.controls.status();
       // The tessellation level goes last, after the figures.
       const std::size_t tess = line.rfind(" | tess ");
-      const std::string title = "facet_view: " + line.substr(0, tess) + figures +
-                                (tess == std::string::npos ? "" : line.substr(tess)) +
-                                " | h: help";
+      title = "facet_view: " + line.substr(0, tess) + figures +
+              (tess == std::string::npos ? "" : line.substr(tess)) + " | h: help";
       glfwSetWindowTitle(window.handle, title.c_str());
     }
   }
@@ -525,6 +525,8 @@ int run(int argc, char** argv) {
                  presenter.formatName().c_str(), presenter.presentModeName().c_str(),
                  presenter.width(), presenter.height(), presenter.captureSource(), clock.medianMs(),
                  clock.framesPerSecond());
+  if (!options.quiet && !title.empty())
+    std::fprintf(stderr, "facet_view: title: %s\n", title.c_str());
   if (renderer.validationMessageCount() > 0) {
     std::fprintf(stderr, "facet_view: %llu validation message(s)\n",
                  static_cast<unsigned long long>(renderer.validationMessageCount()));

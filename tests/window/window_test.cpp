@@ -186,6 +186,13 @@ TEST_F(WindowTest, SwitchingMethodsByKeyDrawsWhatTheHeadlessRendererDraws) {
     EXPECT_EQ(ownAgain.scene.objects[i].method, initial.objects[i].method);
     EXPECT_EQ(flat.scene.objects[i].model, initial.objects[i].model);
   }
+  // The title bar's figures.
+  EXPECT_TRUE(std::regex_search(
+      run.output,
+      std::regex(R"(title: facet_view: scene's methods \| moves camera \| light 1/2 world \| )"
+                 R"(object flat_sphere \(shininess 80\) \| [0-9.]+ ms \(median\), [0-9]+ fps \| )"
+                 R"([0-9,]+ triangles \| tess \+0 \(x1\) \| h: help)")))
+      << run.output;
   // The three methods look different (the default scene is made to show it) ...
   EXPECT_GT(differingPixels(flat.image, gouraud.image), 200u);
   EXPECT_GT(differingPixels(gouraud.image, phong.image), 200u);
