@@ -1,6 +1,12 @@
 # The window: facet_view under Xvfb (xvfb-run, Debian's xvfb and xauth), driven by scripts, its
 # screenshots compared with the headless renderer and the CPU reference. Each test starts its own
 # X server; RESOURCE_LOCK keeps them from racing for a display number under ctest -j.
+# The controls and the script parser, without a window.
+add_executable(facet_view_unit_tests controls_test.cpp)
+target_link_libraries(facet_view_unit_tests PRIVATE facet_view_core facet_warnings GTest::gtest
+                                                    GTest::gtest_main)
+gtest_discover_tests(facet_view_unit_tests DISCOVERY_TIMEOUT 60)
+
 find_program(XVFB_RUN xvfb-run)
 if(NOT XVFB_RUN)
   message(WARNING "xvfb-run not found (Debian: xvfb, xauth): the window tests are not built")

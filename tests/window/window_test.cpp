@@ -8,11 +8,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -72,10 +73,35 @@ Shot loadShot(const ViewerRun& run, const std::string& name) {
   return shot;
 }
 
-long long countOf(const std::string& output, const std::string& pattern) {
-  std::smatch match;
-  if (!std::regex_search(output, match, std::regex(pattern))) return -1;
-  return std::stoll(match[1].str());
+// The number just before `suffix` in `output` ("14 frames presented" -> 14), or -1.
+long long countBefore(const std::string& output, const std::string& suffix) {
+  const std::size_t at = output.find(suffix);
+  if (at == std::string::npos) return -1;
+  std::size_t begin = at;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(output[begin - 1]))) --begin;
+  return begin == at ? -1 : std::stoll(output.substr(begin, at - begin));
+}
+
+// Whether `line` is `pieces` in order with only the characters of a number between them.
+bool matchesWithFigures(const std::string& line, const std::vector<std::string>& pieces) {
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const std::size_t found = line.find(pieces[i], at);
+    if (found == std::string::npos) return false;
+    const std::string gap = line.substr(at, found - at);
+    if (i == 0 ? found != 0 : gap.empty()) return false;
+    for (char c : gap)
+      if (!std::isdigit(static_cast<unsigned char>(c)) && c != '.' && c != ',') return false;
+    at = found + pieces[i].size();
+  }
+  return at == line.size();
+}
+
+std::string lineStarting(const std::string& output, const std::string& prefix) {
+  const std::size_t at = output.find(prefix);
+  if (at == std::string::npos) return {};
+  const std::size_t end = output.find('\n', at);
+  return output.substr(at, end == std::string::npos ? std::string::npos : end - at);
 }
 
 std::size_t differingPixels(const Image& a, const Image& b) {
@@ -187,11 +213,11 @@ TEST_F(WindowTest, SwitchingMethodsByKeyDrawsWhatTheHeadlessRendererDraws) {
     EXPECT_EQ(flat.scene.objects[i].model, initial.objects[i].model);
   }
   // The title bar's figures.
-  EXPECT_TRUE(std::regex_search(
-      run.output,
-      std::regex(R"(title: facet_view: scene's methods \| moves camera \| light 1/2 world \| )"
-                 R"(object flat_sphere \(shininess 80\) \| [0-9.]+ ms \(median\), [0-9]+ fps \| )"
-                 R"([0-9,]+ triangles \| tess \+0 \(x1\) \| h: help)")))
+  EXPECT_TRUE(matchesWithFigures(
+      lineStarting(run.output, "facet_view: title: "),
+      {"facet_view: title: facet_view: scene's methods | moves camera | light 1/2 world | object "
+       "flat_sphere (shininess 80) | ",
+       " ms (median), ", " fps | ", " triangles | tess +0 (x1) | h: help"}))
       << run.output;
   // The three methods look different (the default scene is made to show it) ...
   EXPECT_GT(differingPixels(flat.image, gouraud.image), 200u);
@@ -322,8 +348,8 @@ TEST_F(WindowTest, ResizeAndMinimiseRecreateTheSwapchainWithoutAMessage) {
     expectHeadlessAndReference(*shot, name);
   EXPECT_EQ(differingPixels(resized.image, restored.image), 0u);
   // One swapchain at the start and one per size; frames were skipped while minimised.
-  EXPECT_GE(countOf(run.output, R"(([0-9]+) swapchain\(s\) created)"), 3) << run.output;
-  EXPECT_GE(countOf(run.output, R"(([0-9]+) skipped while minimised)"), 4) << run.output;
+  EXPECT_GE(countBefore(run.output, " swapchain(s) created"), 3) << run.output;
+  EXPECT_GE(countBefore(run.output, " skipped while minimised"), 4) << run.output;
 }
 
 }  // namespace
