@@ -25,6 +25,9 @@ layout(constant_id = 5) const bool FLAT_IN_GEOMETRY_STAGE = false;
 // One bit per light: set when its attenuation is not (1, 0, 0), so that a plain light skips the
 // distance and the division.
 layout(constant_id = 6) const uint LIGHT_ATTENUATED = 0u;
+// One bit per light: set when it falls off as glTF's KHR_lights_punctual says (range window,
+// smooth cone between inner and outer angle) instead of the lecture's cutoff and exponent.
+layout(constant_id = 7) const uint LIGHT_GLTF_FALLOFF = 0u;
 
 const uint MAX_LIGHTS = 16u;
 const float ZERO_LENGTH2 = 1e-12;  // |N|^2 and |L + V|^2 below this are treated as zero
@@ -46,7 +49,7 @@ struct LightData {
   vec4 specular;
   vec4 attenuation;  // a, b, c
   vec4 spot;         // xyz: unit spot direction (eye space), w: cos(cutoff)
-  vec4 spotParams;   // x: exponent
+  vec4 spotParams;   // x: exponent; glTF falloff: y cos(inner angle), z range (0: none)
 };
 
 layout(std140, set = 0, binding = 0) uniform FrameData {
@@ -79,6 +82,7 @@ float definedPow(float x, float e) {
 
 uint lightKind(uint i) { return (LIGHT_KINDS >> (2u * i)) & 3u; }
 bool lightAttenuated(uint i) { return ((LIGHT_ATTENUATED >> i) & 1u) != 0u; }
+bool lightGltfFalloff(uint i) { return ((LIGHT_GLTF_FALLOFF >> i) & 1u) != 0u; }
 
 // P: eye-space point. rawN: the normal, any length (zero allowed). Returns rgb clamped, a = kd.a.
 vec4 shade(vec3 P, vec3 rawN, MaterialData m) {
@@ -109,9 +113,21 @@ vec4 shade(vec3 P, vec3 rawN, MaterialData m) {
         vec3 abc = frame.lights[i].attenuation.xyz;
         att = 1.0 / max(abc.x + d * (abc.y + abc.z * d), MIN_DENOMINATOR);
       }
+      if (lightGltfFalloff(i)) {
+        float range = frame.lights[i].spotParams.z;
+        float r = d2 * invD / max(range, 1e-30);
+        att *= range > 0.0 ? clamp(1.0 - (r * r) * (r * r), 0.0, 1.0) : 1.0;
+      }
       if (kind == LIGHT_SPOT) {
         float c = dot(-L, frame.lights[i].spot.xyz);
-        spot = c >= frame.lights[i].spot.w ? definedPow(c, frame.lights[i].spotParams.x) : 0.0;
+        if (lightGltfFalloff(i)) {
+          float cosOuter = frame.lights[i].spot.w;
+          float width = max(frame.lights[i].spotParams.y - cosOuter, 0.001);
+          float t = clamp((c - cosOuter) / width, 0.0, 1.0);
+          spot = t * t;
+        } else {
+          spot = c >= frame.lights[i].spot.w ? definedPow(c, frame.lights[i].spotParams.x) : 0.0;
+        }
       }
     }
 

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "facet/errors.hpp"
+#include "facet/gltf.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene_loader.hpp"
 
@@ -17,9 +18,10 @@ constexpr int kExitOk = 0;
 constexpr int kExitRenderError = 1;  // Vulkan or device failure
 constexpr int kExitBadInput = 2;     // bad flag, scene file or value
 
-constexpr const char* kUsage = R"(usage: facet [SCENE.json] [options]
+constexpr const char* kUsage = R"(usage: facet [SCENE.json | MODEL.gltf | MODEL.glb] [options]
 
-Renders SCENE.json (or, without one, the embedded default scene) headless and writes an image.
+Renders SCENE.json or a glTF 2.0 model (or, without one, the embedded default scene) headless and
+writes an image.
 
 options:
   -o, --output PATH      image to write (default: <scene name>.png; .png, .exr, .jpg, .tif)
@@ -31,6 +33,15 @@ options:
       --validation       enable the Khronos validation layer; any message fails the run
       --print-scene      print the embedded default scene's JSON and exit
   -q, --quiet            print nothing but errors
+
+glTF (docs/GLTF.md; the options also apply to glTF models placed by a scene file):
+      --scene NAME|INDEX   the glTF scene to draw (default: the file's, else the first)
+      --camera NAME|INDEX  the glTF camera to view from (default: the first in the scene, else
+                           one that frames the model)
+      --normals flat|smooth  normals where a primitive has none (default flat, as glTF says)
+      --crease DEGREES     smooth normals keep an edge where faces meet at more (default 45)
+      --light-falloff lecture|gltf  spot and range falloff of the file's lights (default lecture)
+      --allow-root DIR     external buffers may also be read from DIR (repeatable)
   -h, --help             this text
 
 exit status: 0 written, 1 Vulkan/device failure, 2 bad input (the message names file, field, value)
@@ -46,6 +57,7 @@ struct Options {
   bool validation = false;
   bool quiet = false;
   bool printScene = false;
+  facet::GltfOptions gltf;
 };
 
 [[noreturn]] void badFlag(const std::string& flag, const std::string& value,
@@ -105,6 +117,33 @@ Options parse(int argc, char** argv) {
       options.printScene = true;
     } else if (arg == "-q" || arg == "--quiet") {
       options.quiet = true;
+    } else if (arg == "--scene") {
+      options.gltf.scene = value();
+    } else if (arg == "--camera") {
+      options.gltf.camera = value();
+    } else if (arg == "--normals") {
+      const std::string text = value();
+      if (text == "flat")
+        options.gltf.missingNormals = facet::GltfNormals::Flat;
+      else if (text == "smooth")
+        options.gltf.missingNormals = facet::GltfNormals::Smooth;
+      else
+        badFlag(arg, text, "expected flat or smooth");
+    } else if (arg == "--crease") {
+      const std::string text = value();
+      const int degrees = parseInt(arg, text);
+      if (degrees < 0 || degrees > 180) badFlag(arg, text, "expected 0 to 180 degrees");
+      options.gltf.creaseAngleDegrees = static_cast<float>(degrees);
+    } else if (arg == "--light-falloff") {
+      const std::string text = value();
+      if (text == "lecture")
+        options.gltf.lightFalloff = facet::LightFalloff::Lecture;
+      else if (text == "gltf")
+        options.gltf.lightFalloff = facet::LightFalloff::Gltf;
+      else
+        badFlag(arg, text, "expected lecture or gltf");
+    } else if (arg == "--allow-root") {
+      options.gltf.allowedRoots.emplace_back(value());
     } else if (!arg.empty() && arg[0] == '-') {
       badFlag(arg, arg, "unknown option (see --help)");
     } else if (options.scene) {
@@ -122,8 +161,18 @@ int run(int argc, char** argv) {
     std::fputs(facet::defaultSceneJson().c_str(), stdout);
     return kExitOk;
   }
-  const facet::Scene scene =
-      options.scene ? facet::loadSceneFile(*options.scene) : facet::defaultScene();
+  facet::Scene scene;
+  if (options.scene && facet::isGltfPath(*options.scene)) {
+    facet::GltfModel model = facet::loadGltf(*options.scene, options.gltf);
+    if (!options.quiet) {
+      for (const std::string& warning : model.warnings)
+        std::fprintf(stderr, "facet: note: %s\n", warning.c_str());
+    }
+    scene = std::move(model.scene);
+  } else {
+    scene =
+        options.scene ? facet::loadSceneFile(*options.scene, options.gltf) : facet::defaultScene();
+  }
 
   facet::RenderSettings settings;
   if (options.size) {

@@ -25,8 +25,8 @@ struct LightData {
   glm::vec4 diffuse;
   glm::vec4 specular;
   glm::vec4 attenuation;
-  glm::vec4 spot;  // xyz direction (eye space), w cos(cutoff)
-  glm::vec4 spotParams;
+  glm::vec4 spot;        // xyz direction (eye space), w cos(cutoff)
+  glm::vec4 spotParams;  // x exponent; glTF falloff: y cos(inner), z range
 };
 static_assert(sizeof(LightData) == 112);
 

@@ -22,12 +22,13 @@ struct PipelineKey {
   std::uint32_t colorFormat = 0;  // VkFormat
   std::uint32_t flatInGeometryStage = 0;  // spec constant 5; adds flat.geom to the pipeline
   std::uint32_t lightAttenuated = 0;      // spec constant 6: bit i when light i attenuates
+  std::uint32_t lightGltfFalloff = 0;     // spec constant 7: bit i when light i uses glTF's falloff
 
   bool operator==(const PipelineKey& other) const {
     return std::memcmp(this, &other, sizeof(PipelineKey)) == 0;
   }
 };
-static_assert(sizeof(PipelineKey) == 10 * sizeof(std::uint32_t), "PipelineKey must not pad");
+static_assert(sizeof(PipelineKey) == 11 * sizeof(std::uint32_t), "PipelineKey must not pad");
 
 struct PipelineKeyHash {
   std::size_t operator()(const PipelineKey& key) const noexcept {

@@ -75,11 +75,11 @@ VkPipeline PipelineLibrary::get(const PipelineKey& key, bool* created) {
 }
 
 vk::Pipeline PipelineLibrary::build(const PipelineKey& key) const {
-  // Specialization constants 0..6, in the order of shaders/lighting.glsl.
-  const std::array<std::uint32_t, 7> constants = {
-      key.method,   key.lightCount,          key.lightKinds,     key.twoSided,
-      key.specular, key.flatInGeometryStage, key.lightAttenuated};
-  std::array<VkSpecializationMapEntry, 7> entries{};
+  // Specialization constants 0..7, in the order of shaders/lighting.glsl.
+  const std::array<std::uint32_t, 8> constants = {
+      key.method,   key.lightCount,          key.lightKinds,      key.twoSided,
+      key.specular, key.flatInGeometryStage, key.lightAttenuated, key.lightGltfFalloff};
+  std::array<VkSpecializationMapEntry, 8> entries{};
   for (std::uint32_t i = 0; i < entries.size(); ++i)
     entries[i] = {i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)};
   VkSpecializationInfo specialization{};

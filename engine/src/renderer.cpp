@@ -349,6 +349,7 @@ struct Renderer::Impl {
     frameData.globalAmbient = scene.globalAmbient;
     std::uint32_t lightKinds = 0;
     std::uint32_t lightAttenuated = 0;
+    std::uint32_t lightGltfFalloff = 0;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
       const Light& light = scene.lights[i];
       const EyeSpaceLight eye = toEyeSpace(scene, light);
@@ -365,9 +366,11 @@ struct Renderer::Impl {
       // cos(90 degrees) is exactly 0, not 6e-17, so that dot(-L, s) = 0 is inside the cone.
       const double cosCutoff = light.spotCutoffDegrees == 90.0f ? 0.0 : std::cos(cutoff);
       l.spot = glm::vec4(glm::vec3(eye.spotDirection), static_cast<float>(cosCutoff));
-      l.spotParams = glm::vec4(light.spotExponent, 0.0f, 0.0f, 0.0f);
+      const double cosInner = std::cos(glm::radians(static_cast<double>(light.spotInnerDegrees)));
+      l.spotParams = glm::vec4(light.spotExponent, static_cast<float>(cosInner), light.range, 0.0f);
       lightKinds |= lightKind(light) << (2 * i);
       if (light.attenuation != glm::vec3(1.0f, 0.0f, 0.0f)) lightAttenuated |= 1u << i;
+      if (light.falloff == LightFalloff::Gltf) lightGltfFalloff |= 1u << i;
     }
     frameBuffer.write(&frameData, sizeof(frameData));
 
@@ -391,6 +394,7 @@ struct Renderer::Impl {
       key.lightCount = static_cast<std::uint32_t>(scene.lights.size());
       key.lightKinds = lightKinds;
       key.lightAttenuated = lightAttenuated;
+      key.lightGltfFalloff = lightGltfFalloff;
       key.twoSided = object.twoSided ? 1u : 0u;
       key.specular = (object.material.hasSpecular() || (object.twoSided && object.backMaterial &&
                                                         object.backMaterial->hasSpecular()))
@@ -602,7 +606,9 @@ FrameStats Renderer::renderOnly(const Scene& scene, const RenderSettings& settin
 const FrameStats& Renderer::lastFrameStats() const {
   return impl_->last;
 }
-FlatStrategy Renderer::flatStrategy() const { return impl_->flatStrategy; }
+FlatStrategy Renderer::flatStrategy() const {
+  return impl_->flatStrategy;
+}
 std::string Renderer::deviceName() const {
   return impl_->context.deviceName();
 }

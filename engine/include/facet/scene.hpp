@@ -35,6 +35,15 @@ enum class LightAttachment {
 const char* toString(LightAttachment attachment);
 
 enum class CullMode { None, Back, Front };
+
+// How a point or spot light falls off with distance and angle (docs/GLTF.md).
+enum class LightFalloff {
+  Lecture,  // 1 / (a + b d + c d^2), and cos^e inside the cone of spotCutoffDegrees
+  Gltf,     // KHR_lights_punctual: 1 / (a + b d + c d^2) times the range window
+            // clamp(1 - (d / range)^4, 0, 1), and the smooth cone t^2 with
+            // t = clamp((cos - cos(outer)) / max(cos(inner) - cos(outer), 0.001), 0, 1),
+            // outer = spotCutoffDegrees, inner = spotInnerDegrees
+};
 const char* toString(CullMode mode);
 
 struct Material {
@@ -60,6 +69,9 @@ struct Light {
   float spotExponent = 0.0f;                   // e >= 0
   LightAttachment attachment = LightAttachment::World;
   int node = -1;  // index into Scene::objects when attachment == Node
+  LightFalloff falloff = LightFalloff::Lecture;
+  float range = 0.0f;             // Gltf: where the window reaches 0; 0 = no window
+  float spotInnerDegrees = 0.0f;  // Gltf spot: full intensity inside; in [0, spotCutoffDegrees]
 
   bool directional() const { return position.w == 0.0f; }
   bool spot() const { return !directional() && spotCutoffDegrees != 180.0f; }

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "facet/errors.hpp"
+#include "gltf/uri_rules.hpp"
 #include "scene/scene_checks.hpp"
 
 namespace facet {
@@ -81,7 +82,12 @@ const Words kAllShapeParameters = {
     "major_radius", "minor_radius", "major_segments", "minor_segments", "level"};
 
 const Words kSceneKeys = {"method",    "background", "ambient", "camera",
-                          "materials", "lights",     "objects"};
+                          "materials", "lights",     "objects", "models"};
+const Words kModelKeys = {"name",          "file",     "scene",
+                          "translate",     "rotate",   "scale",
+                          "matrix",        "material", "override_materials",
+                          "method",        "normals",  "crease_angle",
+                          "light_falloff", "lights"};
 const Words kCameraKeys = {"position", "target",       "up",   "projection",
                            "fov_y",    "ortho_height", "near", "far"};
 const Words kMaterialKeys = {"ambient", "diffuse", "specular", "emission", "shininess", "alpha"};
@@ -97,7 +103,9 @@ bool contains(const std::vector<std::string_view>& words, std::string_view word)
 
 class SceneReader {
  public:
-  explicit SceneReader(const std::string& source) : source_(source) {}
+  explicit SceneReader(const std::string& source, const std::filesystem::path* baseDir = nullptr,
+                       const GltfOptions* gltf = nullptr)
+      : source_(source), baseDir_(baseDir), gltf_(gltf) {}
 
   Scene read(const Json& root) {
     if (!root.is_object()) {
@@ -116,6 +124,10 @@ class SceneReader {
       for (std::size_t i = 0; i < v->size(); ++i) {
         scene.objects.push_back(object((*v)[i], element("objects", i), scene.objects.size()));
       }
+    }
+    if (const Json* v = find(root, "models")) {
+      requireArray(*v, "models");
+      for (std::size_t i = 0; i < v->size(); ++i) model((*v)[i], element("models", i), scene);
     }
     if (const Json* v = find(root, "lights")) {
       requireArray(*v, "lights");
@@ -614,7 +626,10 @@ class SceneReader {
       l.attachment = LightAttachment::Node;
       if (node.is_string()) {
         const auto it = objectIndices_.find(node.get_ref<const std::string&>());
-        if (it == objectIndices_.end()) fail(nodeField, node, "no object has this name");
+        if (it == objectIndices_.end()) {
+          attachToModelNode(node, nodeField, l);
+          return;
+        }
         l.node = static_cast<int>(it->second);
         return;
       }
@@ -632,7 +647,182 @@ class SceneReader {
     fail(field, value, "expected \"world\", \"camera\" or {\"node\": \"object name\"}");
   }
 
+  // ---- glTF models (docs/SCENE_FORMAT.md, "models") --------------------------------------
+
+  // A light on "model/node": moves with the node's object, or, for a node that draws nothing
+  // (or mirrors), is placed where the node is.
+  void attachToModelNode(const Json& node, const std::string& field, Light& l) const {
+    const std::string& name = node.get_ref<const std::string&>();
+    const auto it = modelNodes_.find(name);
+    if (it == modelNodes_.end()) {
+      fail(field, node,
+           "no object has this name, and no model node either (a model's node is "
+           "\"model name/node name\")");
+    }
+    if (it->second.ambiguous) {
+      fail(field, node, "more than one node of the model has this name");
+    }
+    if (it->second.object >= 0) {
+      l.attachment = LightAttachment::Node;
+      l.node = it->second.object;
+      return;
+    }
+    const glm::dmat4& world = it->second.world;
+    l.attachment = LightAttachment::World;
+    l.position = glm::vec4(world * glm::dvec4(l.position));
+    l.spotDirection = glm::vec3(glm::dmat3(world) * glm::dvec3(l.spotDirection));
+  }
+
+  std::filesystem::path modelPath(const Json& value, const std::string& field) const {
+    const std::string& file = string(value, field);
+    if (!baseDir_ || !gltf_) {
+      fail(field, value, "models are loaded only from a scene file (loadSceneFile)");
+    }
+    if (!isGltfPath(file)) fail(field, value, "expected a .gltf or .glb file");
+    if (const auto problem = gltf::uriProblem(file, !gltf_->allowedRoots.empty())) {
+      fail(field, value, *problem);
+    }
+    const std::filesystem::path path = *baseDir_ / file;
+    std::error_code error;
+    const auto resolved = std::filesystem::weakly_canonical(path, error);
+    bool inside = false;
+    std::vector<std::filesystem::path> roots = gltf_->allowedRoots;
+    roots.insert(roots.begin(), *baseDir_);
+    for (const auto& root : roots) {
+      const auto canonicalRoot = std::filesystem::weakly_canonical(root, error);
+      const auto relative = resolved.lexically_relative(canonicalRoot);
+      if (!relative.empty() && *relative.begin() != "..") inside = true;
+    }
+    if (!inside)
+      fail(field, value, "resolves outside the scene file's folder and every allowed root");
+    return path;
+  }
+
+  void model(const Json& value, const std::string& prefix, Scene& scene) {
+    requireObject(value, prefix);
+    checkKeys(value, prefix, kModelKeys);
+    const Json* file = find(value, "file");
+    if (!file) {
+      throw InputError(source_, member(prefix, "file"), "(missing)",
+                       "a model needs its glTF file, relative to the scene file");
+    }
+    const std::filesystem::path path = modelPath(*file, member(prefix, "file"));
+    std::string name = path.stem().string();
+    if (const Json* v = find(value, "name")) {
+      name = string(*v, member(prefix, "name"));
+      if (name.empty()) fail(member(prefix, "name"), *v, "a model name must not be empty");
+    }
+    if (!modelNames_.insert(name).second || objectIndices_.count(name)) {
+      fail(member(prefix, find(value, "name") ? "name" : "file"),
+           find(value, "name") ? *find(value, "name") : *file,
+           "another model or object already has the name \"" + name + "\"");
+    }
+
+    GltfOptions options = *gltf_;
+    options.headlightWhenUnlit = false;
+    options.root = *baseDir_;
+    if (const Json* v = find(value, "scene")) {
+      const std::string field = member(prefix, "scene");
+      options.scene =
+          v->is_number_integer() ? std::to_string(integer(*v, field)) : string(*v, field);
+    }
+    if (const Json* v = find(value, "normals")) {
+      options.missingNormals =
+          keyword<GltfNormals>(*v, member(prefix, "normals"),
+                               {{"flat", GltfNormals::Flat}, {"smooth", GltfNormals::Smooth}});
+    }
+    if (const Json* v = find(value, "crease_angle")) {
+      const std::string field = member(prefix, "crease_angle");
+      options.creaseAngleDegrees = floatNumber(*v, field);
+      if (options.creaseAngleDegrees < 0.0f || options.creaseAngleDegrees > 180.0f)
+        fail(field, *v, "must be in [0, 180] degrees");
+    }
+    if (const Json* v = find(value, "light_falloff")) {
+      options.lightFalloff =
+          keyword<LightFalloff>(*v, member(prefix, "light_falloff"),
+                                {{"lecture", LightFalloff::Lecture}, {"gltf", LightFalloff::Gltf}});
+    }
+    bool withLights = true;
+    if (const Json* v = find(value, "lights")) withLights = boolean(*v, member(prefix, "lights"));
+    const glm::mat4 placement = transform(value, prefix);
+    std::optional<Material> everything;
+    if (const Json* v = find(value, "material"))
+      everything = materialReference(*v, member(prefix, "material"));
+    std::optional<ShadingMethod> objectMethod;
+    if (const Json* v = find(value, "method")) objectMethod = method(*v, member(prefix, "method"));
+
+    GltfModel loaded = loadGltf(path, options);
+
+    std::map<std::string, Material> overrides;
+    if (const Json* v = find(value, "override_materials")) {
+      const std::string field = member(prefix, "override_materials");
+      requireObject(*v, field);
+      for (const auto& [gltfName, reference] : v->items()) {
+        const auto known =
+            std::find(loaded.materialNames.begin(), loaded.materialNames.end(), gltfName);
+        if (known == loaded.materialNames.end()) {
+          std::string names;
+          for (const std::string& n : loaded.materialNames)
+            names += (names.empty() ? "" : ", ") + n;
+          fail(member(field, gltfName), reference,
+               "the model has no material of this name (its materials: " +
+                   (names.empty() ? "none" : names) + ")");
+        }
+        overrides.emplace(gltfName, materialReference(reference, member(field, gltfName)));
+      }
+    }
+
+    const std::size_t offset = scene.objects.size();
+    const glm::dmat4 place(placement);
+    for (std::size_t i = 0; i < loaded.scene.objects.size(); ++i) {
+      Object object = std::move(loaded.scene.objects[i]);
+      object.model = glm::mat4(place * glm::dmat4(object.model));
+      detail::checkModelMatrix(object.model, source_, member(prefix, "matrix"));
+      const int gltfMaterial = loaded.objectMaterials[i];
+      if (gltfMaterial >= 0) {
+        const auto it =
+            overrides.find(loaded.materialNames[static_cast<std::size_t>(gltfMaterial)]);
+        if (it != overrides.end()) object.material = it->second;
+      }
+      if (everything) object.material = *everything;
+      if (objectMethod) object.method = objectMethod;
+      object.name = name + "/" + object.name;
+      scene.objects.push_back(std::move(object));
+    }
+    for (const GltfNode& node : loaded.nodes) {
+      if (!node.inScene || node.name.empty()) continue;
+      const std::string key = name + "/" + node.name;
+      const glm::dmat4 world = place * node.world;
+      const bool mirrored = glm::determinant(glm::dmat3(node.world)) < 0.0;
+      ModelNode entry{node.object >= 0 && !mirrored ? static_cast<int>(offset) + node.object : -1,
+                      world, false};
+      const auto [it, inserted] = modelNodes_.emplace(key, entry);
+      if (!inserted) it->second.ambiguous = true;
+    }
+    if (withLights) {
+      for (Light light : loaded.scene.lights) {
+        if (light.attachment == LightAttachment::Node) {
+          light.node += static_cast<int>(offset);
+        } else if (light.attachment == LightAttachment::World) {
+          light.position = glm::vec4(place * glm::dvec4(light.position));
+          light.spotDirection = glm::vec3(glm::dmat3(place) * glm::dvec3(light.spotDirection));
+        }
+        scene.lights.push_back(light);
+      }
+    }
+  }
+
+  struct ModelNode {
+    int object;        // index in scene.objects, or -1: a node without a drawn mesh
+    glm::dmat4 world;  // node -> world, placement included
+    bool ambiguous;
+  };
+
   const std::string& source_;
+  const std::filesystem::path* baseDir_;
+  const GltfOptions* gltf_;
+  std::set<std::string> modelNames_;
+  std::map<std::string, ModelNode> modelNodes_;
   std::map<std::string, Material> materials_;
   std::map<std::string, std::size_t> objectIndices_;
   std::vector<std::pair<Shape, std::shared_ptr<const Mesh>>> meshes_;
@@ -737,6 +927,11 @@ class DuplicateKeyCheck {
 }  // namespace
 
 Scene parseScene(const std::string& jsonText, const std::string& source) {
+  return parseScene(jsonText, source, {}, GltfOptions{});
+}
+
+Scene parseScene(const std::string& jsonText, const std::string& source,
+                 const std::filesystem::path& baseDir, const GltfOptions& gltf) {
   Json root;
   try {
     DuplicateKeyCheck duplicates(source);
@@ -762,7 +957,8 @@ Scene parseScene(const std::string& jsonText, const std::string& source) {
                      "invalid JSON: " + why);
   }
   try {
-    return SceneReader(source).read(root);
+    return baseDir.empty() ? SceneReader(source).read(root)
+                           : SceneReader(source, &baseDir, &gltf).read(root);
   } catch (const Json::exception& e) {
     // The reader checks every type before it reads a value; this is a safety net.
     throw InputError(source, "(document)", "", e.what());
@@ -770,6 +966,10 @@ Scene parseScene(const std::string& jsonText, const std::string& source) {
 }
 
 Scene loadSceneFile(const std::filesystem::path& path) {
+  return loadSceneFile(path, GltfOptions{});
+}
+
+Scene loadSceneFile(const std::filesystem::path& path, const GltfOptions& gltf) {
   const std::string name = path.string();
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
@@ -796,7 +996,9 @@ Scene loadSceneFile(const std::filesystem::path& path) {
     }
   }
   if (in.bad()) throw InputError(name, "file", name, "read error");
-  return parseScene(text, name);
+  std::filesystem::path baseDir = path.parent_path();
+  if (baseDir.empty()) baseDir = ".";
+  return parseScene(text, name, baseDir, gltf);
 }
 
 Scene defaultScene() {

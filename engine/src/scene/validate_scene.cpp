@@ -242,6 +242,16 @@ void checkLight(const Light& light, std::size_t objectCount, const std::string& 
   checkFiniteAtLeast(light.spotExponent, 0.0f, source, join(prefix, "spot_exponent"));
   checkNonZeroVector(light.spotDirection, source, join(prefix, "spot_direction"),
                      "it is the axis of the cone");
+  if (light.falloff != LightFalloff::Lecture && light.falloff != LightFalloff::Gltf) {
+    throw InputError(source, join(prefix, "falloff"),
+                     std::to_string(static_cast<int>(light.falloff)), "not a LightFalloff");
+  }
+  checkFiniteAtLeast(light.range, 0.0f, source, join(prefix, "range"));
+  if (light.falloff == LightFalloff::Gltf && light.spot() &&
+      !(light.spotInnerDegrees >= 0.0f && light.spotInnerDegrees <= cutoff)) {
+    throw InputError(source, join(prefix, "spot_inner"), numberText(light.spotInnerDegrees),
+                     "must be in [0, spot_cutoff] (" + numberText(cutoff) + ") degrees");
+  }
 
   switch (light.attachment) {
     case LightAttachment::World:

@@ -1,5 +1,6 @@
 #include "facet_oracle/shading.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -38,10 +39,29 @@ double attenuation(const facet::Light& light, double d) {
   return denominator > 1.0 / kMaxAttenuation ? 1.0 / denominator : kMaxAttenuation;
 }
 
+// KHR_lights_punctual's range window: (1 - (d / range)^4) clamped to [0, 1]; range 0 is none.
+double gltfRangeWindow(const facet::Light& light, double d) {
+  const double range = static_cast<double>(light.range);
+  if (!(range > 0.0)) return 1.0;
+  const double ratio4 = std::pow(d / range, 4.0);
+  return std::clamp(1.0 - ratio4, 0.0, 1.0);
+}
+
+// KHR_lights_punctual's cone: the square of the cosine's position between the outer cone
+// (0) and the inner cone (1), over a width of at least 0.001 (as the specification's sample).
+double gltfSpotFactor(const facet::Light& light, double cosine) {
+  const double degree = std::numbers::pi / 180.0;
+  const double cosOuter = std::cos(static_cast<double>(light.spotCutoffDegrees) * degree);
+  const double cosInner = std::cos(static_cast<double>(light.spotInnerDegrees) * degree);
+  const double t = std::clamp((cosine - cosOuter) / std::max(cosInner - cosOuter, 0.001), 0.0, 1.0);
+  return t * t;
+}
+
 double spotFactor(const facet::Light& light, const glm::dvec3& L, const glm::dvec3& s) {
   const double cutoff = static_cast<double>(light.spotCutoffDegrees);
   if (cutoff == 180.0) return 1.0;
   const double cosine = glm::dot(-L, s);
+  if (light.falloff == facet::LightFalloff::Gltf) return gltfSpotFactor(light, cosine);
   // The cone's edge at exactly 90 degrees is dot = 0 (std::cos gives 6e-17 there).
   const double edge = cutoff == 90.0 ? 0.0 : std::cos(cutoff * std::numbers::pi / 180.0);
   if (!(cosine >= edge)) return 0.0;
@@ -110,6 +130,7 @@ glm::dvec4 shade(const glm::dvec3& P, const glm::dvec3& N, const facet::Material
       const glm::dvec3 toLight = glm::dvec3(eyeLight.position) / eyeLight.position.w - P;
       const double d = glm::length(toLight);
       att = attenuation(light, d);
+      if (light.falloff == facet::LightFalloff::Gltf) att *= gltfRangeWindow(light, d);
       if (!(d >= kLightAtPointDistance)) {
         // L undefined: the light gives its ambient term only, unattenuated (at d = 0 the
         // attenuation 1 / a may be infinite when a = 0), and no cone.

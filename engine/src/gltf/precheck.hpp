@@ -1,0 +1,32 @@
+// The checks made before tinygltf sees a byte: the GLB container's layout, the JSON's nesting,
+// the sizes of every top-level array, every index that names another entry, every byte range of
+// a buffer view, every buffer URI. tinygltf 2.7 trusts several of these (an image's buffer view
+// offset, the BIN chunk's header, deeply nested "extras"), so they are settled here first, and
+// each failure names the glTF field as a JSON path.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "facet/gltf.hpp"
+
+namespace facet::gltf {
+
+struct GlbLayout {
+  std::size_t length = 0;      // the GLB's own length (the bytes to hand to tinygltf)
+  std::size_t jsonOffset = 0;  // of the JSON chunk's data
+  std::size_t jsonLength = 0;
+  std::size_t binLength = 0;  // 0: no BIN chunk
+};
+
+bool looksLikeGlb(const std::uint8_t* bytes, std::size_t size);
+GlbLayout checkGlb(const std::uint8_t* bytes, std::size_t size, const std::string& source);
+
+// Throws InputError for the first problem; appends what Facet will ignore to `warnings`.
+void precheckDocument(const char* json, std::size_t length, const std::string& source,
+                      const GltfLimits& limits, bool binary, std::size_t binLength,
+                      bool allowParentSegments, std::vector<std::string>& warnings);
+
+}  // namespace facet::gltf
