@@ -8,6 +8,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FACET_SANITIZE "Build Facet's own code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FACET_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FACET_FUZZ "Build only the loaders' libFuzzer target (clang; scripts/fuzz.sh)" OFF)
+
+if(FACET_FUZZ)
+  find_package(glm REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  include(cmake/FacetWarnings.cmake)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 # Everything comes from Debian packages; nothing is downloaded.
 find_package(Vulkan REQUIRED)

@@ -19,8 +19,11 @@ add_executable(facet_gpu_tests ${FACET_GPU_TESTS} support/gpu_test.cpp support/i
 target_include_directories(facet_gpu_tests PRIVATE support)
 target_link_libraries(facet_gpu_tests PRIVATE facet::engine facet_oracle facet_warnings
                                               GTest::gtest GTest::gtest_main)
-target_compile_definitions(facet_gpu_tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(facet_gpu_tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   FACET_CLI="$<TARGET_FILE:facet>")
+add_dependencies(facet_gpu_tests facet)
 gtest_discover_tests(facet_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 
 # The command-line tool: exit codes and messages for bad input.
 add_subdirectory(cli)
+add_subdirectory(fuzz)

@@ -187,7 +187,7 @@ struct AccessorView {
 // What one glTF primitive becomes (shared by every node that instances its mesh).
 struct ConvertedPrimitive {
   std::shared_ptr<const Mesh> mesh;  // null: nothing to draw (no triangles, or masked out)
-  std::shared_ptr<const Mesh> mirrored;
+  std::shared_ptr<const Mesh> mirrored;  // made when a mirroring node first uses it
   Material material;
   bool twoSided = false;
   CullMode cull = CullMode::Back;
@@ -569,14 +569,23 @@ class Converter {
     } else {
       mesh = flatMesh(positions, triangles);
     }
-    Mesh mirrored = mesh;
-    for (glm::vec3& v : mirrored.positions) v.x = -v.x;
-    for (glm::vec3& n : mirrored.normals) n.x = -n.x;
-    for (std::size_t t = 0; t + 2 < mirrored.indices.size(); t += 3)
-      std::swap(mirrored.indices[t + 1], mirrored.indices[t + 2]);
     result->mesh = std::make_shared<const Mesh>(std::move(mesh));
-    result->mirrored = std::make_shared<const Mesh>(std::move(mirrored));
     return result;
+  }
+
+  // The mesh reflected in x with its winding reversed: drawn under world * diag(-1, 1, 1) it
+  // covers what the original covers under a mirroring world, with counter-clockwise in front.
+  std::shared_ptr<const Mesh> mirroredMesh(int meshIndex, std::size_t p) {
+    ConvertedPrimitive& converted = *primitives_[static_cast<std::size_t>(meshIndex)][p];
+    if (!converted.mirrored) {
+      Mesh mirrored = *converted.mesh;
+      for (glm::vec3& v : mirrored.positions) v.x = -v.x;
+      for (glm::vec3& n : mirrored.normals) n.x = -n.x;
+      for (std::size_t t = 0; t + 2 < mirrored.indices.size(); t += 3)
+        std::swap(mirrored.indices[t + 1], mirrored.indices[t + 2]);
+      converted.mirrored = std::make_shared<const Mesh>(std::move(mirrored));
+    }
+    return converted.mirrored;
   }
 
   // Facet's material is one per object, so COLOR_0 enters as the primitive's mean colour.
@@ -805,7 +814,7 @@ class Converter {
       Object object;
       object.name = p == 0 ? label : label + "#" + std::to_string(p);
       object.shape.kind = ShapeKind::Mesh;
-      object.mesh = mirror ? converted.mirrored : converted.mesh;
+      object.mesh = mirror ? mirroredMesh(node.mesh, p) : converted.mesh;
       object.model = glm::mat4(model);
       detail::checkModelMatrix(object.model, source_,
                                at(std::string("nodes"), i) + " (world transform)");
