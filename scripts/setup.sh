@@ -12,6 +12,7 @@ packages=(
   libglfw3-dev libtinygltf-dev                  # windowed demo, glTF
   libopenimageio-dev                            # image output
   libgtest-dev                                  # test suite
+  clang libclang-rt-14-dev                      # loader fuzzing (scripts/fuzz.sh): libFuzzer
   xvfb                                          # window tests on a machine without a display
   python3                                       # benchmark driver
 )

@@ -23,3 +23,14 @@ facet_cli_test(ZeroSize 2 "width = 0" --size 0x10)
 facet_cli_test(UnknownOption 2 "--frobnicate" --frobnicate)
 facet_cli_test(UnwritableOutput 2 "/nonexistent-dir/x\\.png" -s 16x16 -o /nonexistent-dir/x.png)
 facet_cli_test(UnknownDevice 1 "no device name contains" --device "no such gpu")
+
+# glTF models (docs/GLTF.md).
+set(gltf_cases ${PROJECT_SOURCE_DIR}/tests/data/gltf/tinygltf-cases)
+facet_cli_test(RendersAGltfModel 0 "box01\\.png" --validation -s 64x64
+               -o ${CMAKE_CURRENT_BINARY_DIR}/box01.png ${gltf_cases}/box01.glb)
+facet_cli_test(BadGltfNamesFileFieldAndValue 2
+               "invalid-buffer-index\\.gltf: bufferViews\\[1\\]\\.buffer = 1: no such entry"
+               ${gltf_cases}/invalid-buffer-index.gltf)
+facet_cli_test(UnknownLightFalloff 2 "--light-falloff = physical" --light-falloff physical)
+facet_cli_test(UnknownGltfCamera 2 "cameras = \"tele\": no camera has this name"
+               --camera tele -o ${CMAKE_CURRENT_BINARY_DIR}/never.png ${gltf_cases}/box01.glb)
