@@ -186,7 +186,7 @@ struct AccessorView {
 
 // What one glTF primitive becomes (shared by every node that instances its mesh).
 struct ConvertedPrimitive {
-  std::shared_ptr<const Mesh> mesh;  // null: nothing to draw (no triangles, or masked out)
+  std::shared_ptr<const Mesh> mesh;      // null: nothing to draw (no triangles, or masked out)
   std::shared_ptr<const Mesh> mirrored;  // made when a mirroring node first uses it
   Material material;
   bool twoSided = false;
