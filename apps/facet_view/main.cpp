@@ -15,6 +15,7 @@
 #include "bindings.hpp"
 #include "controls.hpp"
 #include "facet/errors.hpp"
+#include "facet/gltf.hpp"
 #include "facet/presenter.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene_loader.hpp"
@@ -29,10 +30,11 @@ constexpr int kExitDevice = 1;  // no Vulkan, no usable device, a failed call, a
 constexpr int kExitBadInput = 2;   // bad flag, scene file or script
 constexpr int kExitNoDisplay = 3;  // no display, or the window system refused a window
 
-constexpr const char* kUsage = R"(usage: facet_view [SCENE.json] [options]
+constexpr const char* kUsage = R"(usage: facet_view [SCENE.json | MODEL.gltf | MODEL.glb] [options]
 
-Shows SCENE.json (or, without one, the embedded default scene) in a window, rendered by the same
-engine as `facet`, and lets you switch shading methods and move the camera, lights and objects.
+Shows SCENE.json or a glTF model (or, without one, the embedded default scene) in a window,
+rendered by the same engine as `facet`, and lets you switch shading methods and move the camera,
+lights and objects.
 
 options:
   -s, --size WxH         window size (default 1024x512 for the default scene, else 512x512)
@@ -405,7 +407,15 @@ void writeScreenshot(const Viewer& viewer, const std::string& name, const facet:
 int run(int argc, char** argv) {
   const Options options = parse(argc, argv);
   // Bad input is reported before anything opens a window.
-  facet::Scene scene = options.scene ? facet::loadSceneFile(*options.scene) : facet::defaultScene();
+  facet::Scene scene;
+  if (options.scene && facet::isGltfPath(*options.scene)) {
+    facet::GltfModel model = facet::loadGltf(*options.scene, {});
+    for (const std::string& warning : model.warnings)
+      std::fprintf(stderr, "facet_view: note: %s\n", warning.c_str());
+    scene = std::move(model.scene);
+  } else {
+    scene = options.scene ? facet::loadSceneFile(*options.scene) : facet::defaultScene();
+  }
   std::optional<ScriptPlayer> script;
   if (options.script)
     script.emplace(facet::view::loadScript(*options.script,

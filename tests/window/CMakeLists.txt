@@ -51,3 +51,6 @@ facet_view_test(UnknownDeviceIsExitOne 1 "no device name contains"
                 ${xvfb} ${view} --device "no such gpu" --frames 1)
 facet_view_test(RunsForSomeFrames 0 "5 frames presented, 0 skipped"
                 ${xvfb} ${view} --validation --size 64x48 --frames 5)
+facet_view_test(ShowsAGltfModel 0 "5 frames presented, 0 skipped"
+                ${xvfb} ${view} --validation --size 64x48 --frames 5
+                ${PROJECT_SOURCE_DIR}/tests/data/gltf/tinygltf-cases/box01.glb)
