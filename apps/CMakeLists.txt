@@ -1,2 +1,3 @@
 add_subdirectory(facet)
 add_subdirectory(facet_bench)
+add_subdirectory(facet_batch)

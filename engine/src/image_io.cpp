@@ -1,6 +1,8 @@
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 #include <system_error>
 
@@ -23,7 +25,67 @@ const char* toString(OutputFormat format) {
   return "?";
 }
 
+const char* toString(PngFilter filter) {
+  switch (filter) {
+    case PngFilter::Adaptive:
+      return "adaptive";
+    case PngFilter::None:
+      return "none";
+    case PngFilter::Sub:
+      return "sub";
+    case PngFilter::Up:
+      return "up";
+    case PngFilter::Average:
+      return "average";
+    case PngFilter::Paeth:
+      return "paeth";
+  }
+  return "?";
+}
+
+namespace {
+
+// OpenImageIO's "png:filter" takes libpng's PNG_FILTER_* bits; 0 leaves libpng's adaptive choice.
+int pngFilterBits(PngFilter filter) {
+  switch (filter) {
+    case PngFilter::Adaptive:
+      return 0;
+    case PngFilter::None:
+      return 0x08;
+    case PngFilter::Sub:
+      return 0x10;
+    case PngFilter::Up:
+      return 0x20;
+    case PngFilter::Average:
+      return 0x40;
+    case PngFilter::Paeth:
+      return 0x80;
+  }
+  return 0;
+}
+
+bool opaque(const Image& image) {
+  for (std::size_t i = 3; i < image.bytes.size(); i += 4)
+    if (image.bytes[i] != 255) return false;
+  return true;
+}
+
+bool hasExtension(const std::filesystem::path& path, std::initializer_list<const char*> names) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* name : names)
+    if (ext == name) return true;
+  return false;
+}
+
+}  // namespace
+
 void writeImage(const std::filesystem::path& path, const Image& image) {
+  writeImage(path, image, ImageWriteOptions{});
+}
+
+void writeImage(const std::filesystem::path& path, const Image& image,
+                const ImageWriteOptions& options) {
   const std::string where = path.string();
   if (image.width <= 0 || image.height <= 0)
     throw InputError(where, "image",
@@ -43,13 +105,26 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
     throw InputError(where, "output path", where,
                      "no image writer for this extension (" + OIIO::geterror() + ")");
   const bool isFloat = image.format == OutputFormat::Rgba32F;
-  OIIO::ImageSpec spec(image.width, image.height, 4,
+  const bool rgb = !isFloat && options.dropOpaqueAlpha &&
+                   hasExtension(path, {".png", ".tif", ".tiff"}) && opaque(image);
+  OIIO::ImageSpec spec(image.width, image.height, rgb ? 3 : 4,
                        isFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   if (image.format == OutputFormat::Rgba8Srgb) spec.attribute("oiio:ColorSpace", "sRGB");
-  if (!out->open(temp.string(), spec))
-    throw InputError(where, "output path", where, "cannot open for writing: " + out->geterror());
+  spec.attribute("png:compressionLevel", options.pngCompressionLevel);
+  if (options.pngFilter != PngFilter::Adaptive)
+    spec.attribute("png:filter", pngFilterBits(options.pngFilter));
+  if (hasExtension(path, {".jpg", ".jpeg"}))
+    spec.attribute("Compression", "jpeg:" + std::to_string(options.jpegQuality));
+  if (!out->open(temp.string(), spec)) {
+    const std::string why = out->geterror();
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw InputError(where, "output path", where, "cannot open for writing: " + why);
+  }
+  // Four values per pixel in memory whatever is stored: the stride skips alpha for RGB.
   const bool ok = isFloat ? out->write_image(OIIO::TypeDesc::FLOAT, image.floats.data())
-                          : out->write_image(OIIO::TypeDesc::UINT8, image.bytes.data());
+                          : out->write_image(OIIO::TypeDesc::UINT8, image.bytes.data(),
+                                             4 * sizeof(std::uint8_t));
   const bool closed = out->close();
   if (!ok || !closed) {
     const std::string why = out->geterror();

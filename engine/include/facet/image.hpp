@@ -28,10 +28,28 @@ struct Image {
   }
 };
 
+// PNG row filters (libpng's): Adaptive lets libpng choose per row (smallest files, slowest);
+// None is fastest and, on renders with large flat areas, often as small (docs/BATCH.md).
+enum class PngFilter { Adaptive, None, Sub, Up, Average, Paeth };
+const char* toString(PngFilter filter);
+
+// How writeImage encodes. The defaults are OpenImageIO's own.
+struct ImageWriteOptions {
+  int pngCompressionLevel = 6;  // zlib level, 0 (none) .. 9 (smallest)
+  PngFilter pngFilter = PngFilter::Adaptive;
+  int jpegQuality = 98;  // 1 .. 100
+  // PNG and TIFF: an 8-bit image whose alpha is 255 everywhere is stored as RGB (it reads back
+  // as the same RGBA pixels, with a quarter less to compress). JPEG never stores alpha.
+  bool dropOpaqueAlpha = false;
+};
+
 // Writes through OpenImageIO; the format follows the extension (.png, .exr, .jpg, .tif, ...).
-// Writes to a temporary file beside `path` and renames it into place, so a failed or killed
-// write never leaves a partial image. Throws InputError on an unwritable path.
+// Writes to a temporary file beside `path` (".tmp-<pid>-<file name>") and renames it into
+// place, so a failed or killed write never leaves a partial image under `path`. Throws
+// InputError on an unwritable path or a failed write (a full disk), removing the temporary.
 void writeImage(const std::filesystem::path& path, const Image& image);
+void writeImage(const std::filesystem::path& path, const Image& image,
+                const ImageWriteOptions& options);
 // Reads an image written by writeImage (8-bit or float RGBA).
 Image readImage(const std::filesystem::path& path);
 

@@ -1,0 +1,764 @@
+// The job file reader (format: docs/BATCH.md). Strict like the scene loader: unknown fields,
+// duplicate keys, wrong types and bad values are errors naming the job file, the job and the
+// field. Camera and light overrides are read by the scene loader itself (as the "camera" and
+// "lights" of a small scene), so that they follow exactly the rules of a scene file.
+#include "batch/job.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <set>
+#include <string_view>
+#include <unordered_map>
+
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "batch/output_template.hpp"
+#include "facet/errors.hpp"
+#include "facet/scene_loader.hpp"
+
+namespace facet::batch {
+
+const char* toString(FileFormat format) {
+  switch (format) {
+    case FileFormat::Png:
+      return "png";
+    case FileFormat::Jpeg:
+      return "jpeg";
+    case FileFormat::Exr:
+      return "exr";
+    case FileFormat::Tiff:
+      return "tiff";
+  }
+  return "?";
+}
+
+Scene composeScene(const Job& job) {
+  Scene scene = *job.scene;
+  scene.camera = job.camera;
+  if (job.lights) scene.lights = *job.lights;
+  return scene;
+}
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+using Words = std::vector<std::string_view>;
+
+constexpr std::size_t kQuotedValueLength = 60;
+constexpr std::uintmax_t kMaxJobFileBytes = 64u << 20;
+constexpr int kMaxImageSide =
+    1 << 16;  // beyond any device; the device's own limit is checked later
+constexpr const char* kDefaultSceneName = "@default";
+
+const Words kJobKeys = {"scene",  "output",    "size",  "method",    "format",     "camera",
+                        "lights", "turntable", "sweep", "png_level", "png_filter", "jpeg_quality"};
+const Words kSweepKeys = {"scene",  "method",    "size",       "format",      "camera",
+                          "lights", "png_level", "png_filter", "jpeg_quality"};
+const Words kTurntableKeys = {"views", "degrees", "start", "axis"};
+const Words kTopKeys = {"defaults", "jobs"};
+
+bool contains(const Words& words, std::string_view word) {
+  return std::find(words.begin(), words.end(), word) != words.end();
+}
+
+std::string listWords(const Words& words) {
+  std::string text;
+  for (std::string_view word : words) text += (text.empty() ? "" : ", ") + std::string(word);
+  return text;
+}
+
+std::string quoted(const Json& value) {
+  std::string text = value.dump();
+  if (text.size() > kQuotedValueLength) text = text.substr(0, kQuotedValueLength - 3) + "...";
+  return text;
+}
+
+// "jobs[3]" + "size" -> "jobs[3].size"; "line 7:" + "size" -> "line 7: size".
+std::string member(const std::string& prefix, std::string_view key) {
+  if (prefix.empty()) return std::string(key);
+  if (prefix.back() == ':') return prefix + " " + std::string(key);
+  return prefix + "." + std::string(key);
+}
+
+std::string element(const std::string& prefix, std::size_t index) {
+  return prefix + "[" + std::to_string(index) + "]";
+}
+
+// The "why" of an InputError, without its "source: field = value: " head.
+std::string reasonOf(const InputError& e) {
+  const std::string what = e.what();
+  const std::size_t head = e.source().size() + 2 + e.field().size() + 3 + e.value().size() + 2;
+  return head <= what.size() ? what.substr(head) : what;
+}
+
+// The 1-based line of a byte offset and that line's text, for syntax errors.
+std::pair<std::size_t, std::string> lineAt(const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  const std::size_t line =
+      1 + static_cast<std::size_t>(
+              std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  const std::size_t start = offset == 0 ? std::string::npos : text.rfind('\n', offset - 1);
+  const std::size_t begin = start == std::string::npos ? 0 : start + 1;
+  std::size_t end = text.find('\n', begin);
+  if (end == std::string::npos) end = text.size();
+  std::string lineText = text.substr(begin, end - begin);
+  if (!lineText.empty() && lineText.back() == '\r') lineText.pop_back();
+  const auto first = lineText.find_first_not_of(" \t");
+  lineText = first == std::string::npos ? std::string() : lineText.substr(first);
+  if (lineText.size() > kQuotedValueLength)
+    lineText = lineText.substr(0, kQuotedValueLength - 3) + "...";
+  return {line, lineText};
+}
+
+std::string withoutExceptionId(const std::string& what) {
+  const auto bracket = what.find("] ");
+  if (what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+    return what.substr(bracket + 2);
+  return what;
+}
+
+// nlohmann keeps the last of two equal keys; a job file must not. Also bounds the nesting.
+class DuplicateKeyCheck {
+ public:
+  DuplicateKeyCheck(const std::string& source, std::string prefix)
+      : source_(source), prefix_(std::move(prefix)) {}
+
+  bool operator()(int depth, nlohmann::json::parse_event_t event, Json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (depth > kMaxDepth)
+      throw InputError(source_, prefix_.empty() ? "(document)" : prefix_,
+                       "(nested " + std::to_string(depth) + " deep)",
+                       "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    switch (event) {
+      case Event::object_start:
+        keys_.emplace_back();
+        break;
+      case Event::key:
+        if (!keys_.back().insert(parsed.get<std::string>()).second)
+          throw InputError(source_, member(prefix_, parsed.get<std::string>()), "(given twice)",
+                           "duplicate key (each key may appear once per JSON object)");
+        break;
+      case Event::object_end:
+        keys_.pop_back();
+        break;
+      default:
+        break;
+    }
+    return true;
+  }
+
+ private:
+  static constexpr int kMaxDepth = 64;
+  const std::string& source_;
+  std::string prefix_;
+  std::vector<std::set<std::string>> keys_;
+};
+
+Json parseJson(const std::string& text, const std::string& source, const std::string& prefix,
+               std::size_t firstLine) {
+  try {
+    DuplicateKeyCheck duplicates(source, prefix);
+    return Json::parse(text, std::ref(duplicates), /*allow_exceptions=*/true,
+                       /*ignore_comments=*/true);
+  } catch (const Json::parse_error& e) {
+    const auto [line, lineText] = lineAt(text, e.byte == 0 ? 0 : e.byte - 1);
+    throw InputError(source, "line " + std::to_string(firstLine + line - 1), "\"" + lineText + "\"",
+                     "invalid JSON: " + withoutExceptionId(e.what()));
+  } catch (const Json::out_of_range& e) {
+    throw InputError(source, prefix.empty() ? "(document)" : prefix, "",
+                     "invalid JSON: " + withoutExceptionId(e.what()));
+  }
+}
+
+// A job field as written, and where: layers (defaults, the job, a sweep value) replace each
+// other field by field, and camera fields one by one.
+struct Origin {
+  const Json* value = nullptr;
+  std::string path;
+};
+struct Fields {
+  std::map<std::string, Origin, std::less<>> plain;
+  std::map<std::string, Origin, std::less<>> camera;
+  std::string cameraPath;  // the innermost camera object given
+};
+
+struct SweepDimension {
+  std::string key;
+  std::vector<Origin> values;
+};
+
+Json cameraJson(const Camera& c) {
+  auto vec = [](const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); };
+  return Json{{"position", vec(c.position)},
+              {"target", vec(c.target)},
+              {"up", vec(c.up)},
+              {"projection",
+               c.projection == Camera::Projection::Perspective ? "perspective" : "orthographic"},
+              {"fov_y", c.fovYDegrees},
+              {"ortho_height", c.orthoHeight},
+              {"near", c.nearPlane},
+              {"far", c.farPlane}};
+}
+
+class Reader {
+ public:
+  Reader(std::string source, std::filesystem::path baseDir, const JobFileOptions& options)
+      : source_(std::move(source)), baseDir_(std::move(baseDir)), options_(options) {
+    outputDir_ = options_.outputDir.empty() ? std::filesystem::current_path()
+                                            : std::filesystem::absolute(options_.outputDir);
+  }
+
+  JobList readJson(const std::string& text) {
+    const Json root = parseJson(text, source_, "", 1);
+    Fields defaults;
+    const Json* jobs = &root;
+    if (root.is_object()) {
+      checkKeys(root, "", kTopKeys, "");
+      if (const auto it = root.find("defaults"); it != root.end()) {
+        requireObject(*it, "defaults");
+        checkKeys(*it, "defaults", kJobKeys, "sweep");
+        layer(defaults, *it, "defaults");
+      }
+      const auto it = root.find("jobs");
+      if (it == root.end())
+        throw InputError(source_, "jobs", "(missing)",
+                         "a job file is an array of jobs, or an object with \"jobs\": [...]");
+      jobs = &*it;
+    }
+    if (!jobs->is_array())
+      fail(root.is_object() ? "jobs" : "(document)", *jobs,
+           "expected an array of jobs [{...}, ...] (or an object with \"jobs\")");
+    for (std::size_t i = 0; i < jobs->size(); ++i)
+      entry((*jobs)[i], element("jobs", i), i, defaults);
+    return finish();
+  }
+
+  JobList readLines(const std::string& text) {
+    std::vector<Json> documents;                             // kept alive: Origins point into them
+    std::vector<std::pair<std::size_t, std::size_t>> lines;  // (document, line number)
+    std::size_t begin = 0;
+    std::size_t number = 0;
+    while (begin <= text.size()) {
+      std::size_t end = text.find('\n', begin);
+      if (end == std::string::npos) end = text.size();
+      ++number;
+      const std::string line = text.substr(begin, end - begin);
+      if (line.find_first_not_of(" \t\r") != std::string::npos) {
+        const std::string prefix = "line " + std::to_string(number) + ":";
+        documents.push_back(parseJson(line, source_, prefix, number));
+        lines.emplace_back(documents.size() - 1, number);
+      }
+      if (end == text.size()) break;
+      begin = end + 1;
+    }
+    const Fields none;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      entry(documents[lines[i].first], "line " + std::to_string(lines[i].second) + ":", i, none);
+    return finish();
+  }
+
+ private:
+  // ---- JSON reading ----------------------------------------------------------------------
+
+  [[noreturn]] void fail(const std::string& field, const Json& value,
+                         const std::string& why) const {
+    throw InputError(source_, field, quoted(value), why);
+  }
+
+  void requireObject(const Json& value, const std::string& field) const {
+    if (!value.is_object()) fail(field, value, "expected a JSON object {...}");
+  }
+
+  void checkKeys(const Json& object, const std::string& prefix, const Words& allowed,
+                 std::string_view forbidden) const {
+    for (const auto& [key, value] : object.items()) {
+      if (!forbidden.empty() && key == forbidden)
+        fail(member(prefix, key), value, "not allowed here (a sweep belongs to a job)");
+      if (!contains(allowed, key))
+        fail(member(prefix, key), value,
+             "unknown field (allowed here: " + listWords(allowed) + ")");
+    }
+  }
+
+  int integer(const Origin& o, int low, int high) const {
+    const Json& v = *o.value;
+    if (!v.is_number_integer()) fail(o.path, v, "expected an integer");
+    const bool inRange = v.is_number_unsigned()
+                             ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(high)
+                             : v.get<std::int64_t>() >= low && v.get<std::int64_t>() <= high;
+    if (!inRange)
+      fail(o.path, v, "must be in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+    return static_cast<int>(v.get<std::int64_t>());
+  }
+
+  double number(const Json& v, const std::string& path) const {
+    if (!v.is_number()) fail(path, v, "expected a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) fail(path, v, "must be a finite number");
+    return x;
+  }
+
+  const std::string& string(const Origin& o) const {
+    if (!o.value->is_string()) fail(o.path, *o.value, "expected a string");
+    return o.value->get_ref<const std::string&>();
+  }
+
+  template <class Enum>
+  Enum keyword(const Origin& o,
+               std::initializer_list<std::pair<std::string_view, Enum>> choices) const {
+    std::string names;
+    for (const auto& [name, e] : choices) names += (names.empty() ? "" : ", ") + std::string(name);
+    if (o.value->is_string()) {
+      for (const auto& [name, e] : choices)
+        if (o.value->get_ref<const std::string&>() == name) return e;
+    }
+    fail(o.path, *o.value, "expected one of: " + names);
+  }
+
+  // ---- Layers and sweeps -------------------------------------------------------------------
+
+  void layerField(Fields& fields, const std::string& key, const Json& value,
+                  const std::string& path) const {
+    if (key == "camera") {
+      requireObject(value, path);
+      for (const auto& [sub, v] : value.items()) fields.camera[sub] = {&v, member(path, sub)};
+      fields.cameraPath = path;
+    } else {
+      fields.plain[key] = {&value, path};
+    }
+  }
+
+  void layer(Fields& fields, const Json& object, const std::string& prefix) const {
+    for (const auto& [key, value] : object.items()) {
+      if (key == "sweep") continue;
+      layerField(fields, key, value, member(prefix, key));
+    }
+  }
+
+  void entry(const Json& value, const std::string& prefix, std::size_t entryIndex,
+             const Fields& defaults) {
+    const std::string name = prefix.back() == ':' ? prefix.substr(0, prefix.size() - 1) : prefix;
+    requireObject(value, name);
+    checkKeys(value, prefix, kJobKeys, "");
+    Fields fields = defaults;
+    layer(fields, value, prefix);
+
+    std::vector<SweepDimension> sweep;
+    std::size_t combinations = 1;
+    if (const auto it = value.find("sweep"); it != value.end()) {
+      const std::string path = member(prefix, "sweep");
+      requireObject(*it, path);
+      if (it->empty())
+        fail(path, *it,
+             "an empty sweep; give lists of values, e.g. {\"method\": [\"flat\", \"phong\"]}");
+      for (const auto& [key, list] : it->items()) {
+        const std::string keyPath = member(path, key);
+        if (!contains(kSweepKeys, key))
+          fail(keyPath, list, "cannot be swept (these can: " + listWords(kSweepKeys) + ")");
+        if (!list.is_array() || list.empty())
+          fail(keyPath, list, "expected a non-empty array of the values to sweep over");
+        SweepDimension dimension{key, {}};
+        for (std::size_t i = 0; i < list.size(); ++i)
+          dimension.values.push_back({&list[i], element(keyPath, i)});
+        combinations = checkedProduct(combinations, list.size(), keyPath, list);
+        sweep.push_back(std::move(dimension));
+      }
+    }
+
+    // Every combination, the first sweep key varying slowest.
+    std::vector<std::size_t> at(sweep.size(), 0);
+    std::size_t n = 0;
+    for (std::size_t c = 0; c < combinations; ++c) {
+      Fields combined = fields;
+      std::map<std::string, std::int64_t, std::less<>> sweepIndex;
+      for (std::size_t d = 0; d < sweep.size(); ++d) {
+        const Origin& chosen = sweep[d].values[at[d]];
+        layerField(combined, sweep[d].key, *chosen.value, chosen.path);
+        sweepIndex[sweep[d].key] = static_cast<std::int64_t>(at[d]);
+      }
+      expand(combined, name, prefix, entryIndex, sweepIndex, combinations, n);
+      for (std::size_t d = sweep.size(); d-- > 0;) {
+        if (++at[d] < sweep[d].values.size()) break;
+        at[d] = 0;
+      }
+    }
+  }
+
+  std::size_t checkedProduct(std::size_t a, std::size_t b, const std::string& path,
+                             const Json& value) const {
+    if (b != 0 && a > kMaxJobs / b)
+      fail(path, value, "the sweep makes more than " + std::to_string(kMaxJobs) + " images");
+    return a * b;
+  }
+
+  // ---- One combination: its scene, overrides and views -----------------------------------
+
+  const Origin* find(const Fields& f, std::string_view key) const {
+    const auto it = f.plain.find(key);
+    return it == f.plain.end() ? nullptr : &it->second;
+  }
+
+  struct LoadedScene {
+    std::shared_ptr<const Scene> scene;
+    std::string stem;
+  };
+
+  const LoadedScene& scene(const Origin& o) {
+    const std::string& name = string(o);
+    if (name.empty()) fail(o.path, *o.value, "empty; give a scene file or \"@default\"");
+    std::string key = name;
+    std::filesystem::path file;
+    if (name != kDefaultSceneName) {
+      file = std::filesystem::path(name);
+      if (file.is_relative()) file = baseDir_ / file;
+      file = file.lexically_normal();
+      key = file.string();
+    }
+    if (const auto it = scenes_.find(key); it != scenes_.end()) return it->second;
+    LoadedScene loaded;
+    try {
+      if (name == kDefaultSceneName) {
+        loaded.scene = std::make_shared<const Scene>(defaultScene());
+        loaded.stem = "default";
+      } else {
+        loaded.scene = std::make_shared<const Scene>(loadSceneFile(file));
+        loaded.stem = file.stem().string();
+      }
+    } catch (const InputError& e) {
+      fail(o.path, *o.value, "cannot load the scene: " + std::string(e.what()));
+    }
+    return scenes_.emplace(key, std::move(loaded)).first->second;
+  }
+
+  Camera camera(const Fields& f, const Scene& base, const std::string& prefix) {
+    if (f.camera.empty()) return base.camera;
+    Json merged = cameraJson(base.camera);
+    for (const auto& [key, origin] : f.camera) merged[key] = *origin.value;
+    const std::string text = Json{{"camera", merged}}.dump();
+    const std::string cacheKey = std::to_string(reinterpret_cast<std::uintptr_t>(&base)) + text;
+    if (const auto it = cameras_.find(cacheKey); it != cameras_.end()) return it->second;
+    try {
+      const Camera c = parseScene(text, "<job>").camera;
+      return cameras_.emplace(cacheKey, c).first->second;
+    } catch (const InputError& e) {
+      // "camera.near" -> the path where "near" was written (or the job's camera).
+      std::string field = e.field();
+      std::string path = f.cameraPath.empty() ? member(prefix, "camera") : f.cameraPath;
+      if (field.rfind("camera.", 0) == 0) {
+        const std::string rest = field.substr(7);
+        const std::string key = rest.substr(0, rest.find_first_of(".["));
+        const auto it = f.camera.find(key);
+        path =
+            it != f.camera.end() ? it->second.path + rest.substr(key.size()) : member(path, rest);
+      }
+      throw InputError(source_, path, e.value(), reasonOf(e));
+    }
+  }
+
+  std::shared_ptr<const std::vector<Light>> lights(const Fields& f, const Scene& base) {
+    const Origin* o = find(f, "lights");
+    if (!o) return nullptr;
+    // The scene's objects, as stand-ins that lights may attach to by name or index.
+    Json objects = Json::array();
+    for (const Object& object : base.objects) {
+      Json stub{{"shape", "cube"}};
+      if (!object.name.empty()) stub["name"] = object.name;
+      objects.push_back(std::move(stub));
+    }
+    const std::string text = Json{{"objects", objects}, {"lights", *o->value}}.dump();
+    const std::string cacheKey = std::to_string(reinterpret_cast<std::uintptr_t>(&base)) + text;
+    if (const auto it = lights_.find(cacheKey); it != lights_.end()) return it->second;
+    try {
+      auto parsed = std::make_shared<const std::vector<Light>>(parseScene(text, "<job>").lights);
+      return lights_.emplace(cacheKey, parsed).first->second;
+    } catch (const InputError& e) {
+      const std::string& field = e.field();
+      const std::string path = field.rfind("lights", 0) == 0 ? o->path + field.substr(6) : o->path;
+      throw InputError(source_, path, e.value(), reasonOf(e));
+    }
+  }
+
+  struct Turntable {
+    int views = 1;
+    double degrees = 360.0;
+    double start = 0.0;
+    std::optional<glm::dvec3> axis;
+  };
+
+  Turntable turntable(const Fields& f) const {
+    Turntable t;
+    const Origin* o = find(f, "turntable");
+    if (!o) return t;
+    requireObject(*o->value, o->path);
+    checkKeys(*o->value, o->path, kTurntableKeys, "");
+    const auto views = o->value->find("views");
+    if (views == o->value->end())
+      throw InputError(source_, member(o->path, "views"), "(missing)",
+                       "a turntable needs the number of views");
+    t.views = integer({&*views, member(o->path, "views")}, 1, static_cast<int>(kMaxJobs));
+    if (const auto it = o->value->find("degrees"); it != o->value->end())
+      t.degrees = number(*it, member(o->path, "degrees"));
+    if (const auto it = o->value->find("start"); it != o->value->end())
+      t.start = number(*it, member(o->path, "start"));
+    if (const auto it = o->value->find("axis"); it != o->value->end()) {
+      const std::string path = member(o->path, "axis");
+      if (!it->is_array() || it->size() != 3) fail(path, *it, "expected 3 numbers [x, y, z]");
+      const glm::dvec3 axis(number((*it)[0], path), number((*it)[1], path), number((*it)[2], path));
+      if (glm::dot(axis, axis) < 1e-24) fail(path, *it, "must not be zero");
+      t.axis = axis;
+    }
+    return t;
+  }
+
+  static Camera orbit(const Camera& c, const glm::dvec3& axis, double degrees) {
+    const glm::dmat4 r = glm::rotate(glm::dmat4(1.0), glm::radians(degrees), glm::normalize(axis));
+    const glm::dvec3 target(c.target);
+    Camera out = c;
+    out.position =
+        glm::vec3(target + glm::dvec3(r * glm::dvec4(glm::dvec3(c.position) - target, 0.0)));
+    out.up = glm::vec3(glm::dvec3(r * glm::dvec4(glm::dvec3(c.up), 0.0)));
+    return out;
+  }
+
+  static std::optional<FileFormat> fileFormatOf(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext == ".png") return FileFormat::Png;
+    if (ext == ".jpg" || ext == ".jpeg") return FileFormat::Jpeg;
+    if (ext == ".exr") return FileFormat::Exr;
+    if (ext == ".tif" || ext == ".tiff") return FileFormat::Tiff;
+    return std::nullopt;
+  }
+
+  static std::string angleText(double degrees) {
+    if (degrees == std::floor(degrees) && std::abs(degrees) < 1e15)
+      return std::to_string(static_cast<std::int64_t>(degrees));
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", degrees);
+    return text;
+  }
+
+  void expand(const Fields& f, const std::string& name, const std::string& prefix,
+              std::size_t entryIndex,
+              const std::map<std::string, std::int64_t, std::less<>>& sweepIndex,
+              std::size_t combinations, std::size_t& n) {
+    const Origin* sceneField = find(f, "scene");
+    if (!sceneField)
+      throw InputError(source_, member(prefix, "scene"), "(missing)",
+                       "every job needs a scene: a scene file (relative to the job file) or "
+                       "\"@default\"");
+    const LoadedScene& loaded = scene(*sceneField);
+    const Origin* outputField = find(f, "output");
+    if (!outputField)
+      throw InputError(source_, member(prefix, "output"), "(missing)",
+                       "every job needs an output path, e.g. \"out/{scene}_{index:04}.png\"");
+    const std::string& pattern = string(*outputField);
+    try {
+      checkTemplate(pattern);
+    } catch (const TemplateError& e) {
+      fail(outputField->path, *outputField->value, e.what());
+    }
+
+    Job job;
+    job.scene = loaded.scene;
+    RenderSettings& settings = job.settings;
+    if (const Origin* o = find(f, "size")) {
+      if (o->value->is_number_integer()) {
+        settings.width = settings.height = integer(*o, 1, kMaxImageSide);
+      } else if (o->value->is_array() && o->value->size() == 2) {
+        settings.width = integer({&(*o->value)[0], o->path}, 1, kMaxImageSide);
+        settings.height = integer({&(*o->value)[1], o->path}, 1, kMaxImageSide);
+      } else {
+        fail(o->path, *o->value, "expected [width, height] or one integer for a square");
+      }
+    }
+    if (const Origin* o = find(f, "method"))
+      settings.method = keyword<ShadingMethod>(*o, {{"flat", ShadingMethod::Flat},
+                                                    {"gouraud", ShadingMethod::Gouraud},
+                                                    {"phong", ShadingMethod::Phong}});
+    std::optional<OutputFormat> format;
+    const Origin* formatField = find(f, "format");
+    if (formatField)
+      format = keyword<OutputFormat>(*formatField, {{"rgba8", OutputFormat::Rgba8},
+                                                    {"srgb8", OutputFormat::Rgba8Srgb},
+                                                    {"float", OutputFormat::Rgba32F}});
+    ImageWriteOptions& encoding = job.encoding;
+    encoding.pngCompressionLevel = 6;
+    encoding.pngFilter = PngFilter::None;
+    encoding.jpegQuality = 90;
+    encoding.dropOpaqueAlpha = true;
+    if (const Origin* o = find(f, "png_level")) encoding.pngCompressionLevel = integer(*o, 0, 9);
+    if (const Origin* o = find(f, "png_filter"))
+      encoding.pngFilter = keyword<PngFilter>(*o, {{"none", PngFilter::None},
+                                                   {"sub", PngFilter::Sub},
+                                                   {"up", PngFilter::Up},
+                                                   {"average", PngFilter::Average},
+                                                   {"paeth", PngFilter::Paeth},
+                                                   {"adaptive", PngFilter::Adaptive}});
+    if (const Origin* o = find(f, "jpeg_quality")) encoding.jpegQuality = integer(*o, 1, 100);
+
+    const Camera base = camera(f, *loaded.scene, prefix);
+    job.lights = lights(f, *loaded.scene);
+    const Turntable spin = turntable(f);
+    const glm::dvec3 axis = spin.axis.value_or(glm::dvec3(base.up));
+    const std::size_t perEntry = checkedProduct(combinations, static_cast<std::size_t>(spin.views),
+                                                member(prefix, "turntable"), Json());
+    if (jobs_.size() + static_cast<std::size_t>(spin.views) > kMaxJobs)
+      throw InputError(source_, name, "(" + std::to_string(jobs_.size()) + " images before it)",
+                       "the file makes more than " + std::to_string(kMaxJobs) + " images");
+
+    TemplateValues values;
+    values["scene"] = loaded.stem;
+    values["method"] = std::string(toString(settings.method.value_or(loaded.scene->method)));
+    values["width"] = std::int64_t{settings.width};
+    values["height"] = std::int64_t{settings.height};
+    values["size"] = std::to_string(settings.width) + "x" + std::to_string(settings.height);
+    values["views"] = std::int64_t{spin.views};
+    values["entry"] = static_cast<std::int64_t>(entryIndex);
+    values["png_level"] = std::int64_t{encoding.pngCompressionLevel};
+    values["png_filter"] = std::string(toString(encoding.pngFilter));
+    values["jpeg_quality"] = std::int64_t{encoding.jpegQuality};
+    for (const char* key : {"camera", "lights"}) {
+      const auto it = sweepIndex.find(key);
+      values[key] = it == sweepIndex.end() ? std::int64_t{0} : it->second;
+    }
+
+    for (int view = 0; view < spin.views; ++view, ++n) {
+      const double angle = spin.start + spin.degrees * view / spin.views;
+      job.camera = find(f, "turntable") ? orbit(base, axis, angle) : base;
+      job.index = jobs_.size();
+      job.label = perEntry > 1 ? name + " #" + std::to_string(n) : name;
+      values["view"] = std::int64_t{view};
+      values["angle"] = angleText(angle);
+      values["index"] = static_cast<std::int64_t>(job.index);
+      values["n"] = static_cast<std::int64_t>(n);
+
+      // {format} may be in the path, and the default pixel format follows the extension.
+      const OutputFormat provisional = format.value_or(OutputFormat::Rgba8);
+      values["format"] = std::string(toString(provisional));
+      std::string expanded = expandOutput(*outputField, pattern, values);
+      std::filesystem::path output = resolveOutput(*outputField, expanded);
+      const std::optional<FileFormat> fileFormat = fileFormatOf(output);
+      if (!fileFormat)
+        fail(outputField->path, *outputField->value,
+             "\"" + expanded + "\": unknown image type; end the path in .png, .jpg, .exr or .tif");
+      job.fileFormat = *fileFormat;
+      settings.format = format.value_or(*fileFormat == FileFormat::Exr ? OutputFormat::Rgba32F
+                                                                       : OutputFormat::Rgba8);
+      if (settings.format != provisional) {
+        values["format"] = std::string(toString(settings.format));
+        expanded = expandOutput(*outputField, pattern, values);
+        output = resolveOutput(*outputField, expanded);
+        if (fileFormatOf(output) != fileFormat)
+          fail(outputField->path, *outputField->value, "{format} must not change the extension");
+      }
+      const bool isFloat = settings.format == OutputFormat::Rgba32F;
+      if (isFloat && (*fileFormat == FileFormat::Png || *fileFormat == FileFormat::Jpeg))
+        fail(formatField ? formatField->path : outputField->path,
+             formatField ? *formatField->value : *outputField->value,
+             "float images need .exr or .tif (\"" + expanded + "\" is " + toString(*fileFormat) +
+                 ")");
+      if (!isFloat && *fileFormat == FileFormat::Exr)
+        fail(formatField ? formatField->path : outputField->path,
+             formatField ? *formatField->value : *outputField->value,
+             ".exr holds float images; use \"format\": \"float\" (or a .png path)");
+      job.output = output;
+
+      const auto [it, inserted] = outputs_.emplace(output.string(), job.index);
+      if (!inserted) {
+        const Job& other = jobs_[it->second];
+        fail(outputField->path, *outputField->value,
+             "\"" + expanded + "\" is also the output of " + other.label +
+                 "; every job needs its own output (use {view}, {method}, {index}, ... in the "
+                 "path)");
+      }
+      jobs_.push_back(job);
+    }
+  }
+
+  std::string expandOutput(const Origin& field, const std::string& pattern,
+                           const TemplateValues& values) const {
+    try {
+      std::string expanded = expandTemplate(pattern, values);
+      if (expanded.empty()) fail(field.path, *field.value, "expands to an empty path");
+      return expanded;
+    } catch (const TemplateError& e) {
+      fail(field.path, *field.value, e.what());
+    }
+  }
+
+  std::filesystem::path resolveOutput(const Origin& field, const std::string& expanded) const {
+    std::filesystem::path output(expanded);
+    if (output.is_relative()) output = outputDir_ / output;
+    output = output.lexically_normal();
+    if (!output.has_filename())
+      fail(field.path, *field.value, "\"" + expanded + "\" names a folder, not a file");
+    return output;
+  }
+
+  JobList finish() {
+    if (jobs_.empty()) throw InputError(source_, "jobs", "[]", "the file lists no jobs");
+    JobList list;
+    list.source = source_;
+    list.jobs = std::move(jobs_);
+    return list;
+  }
+
+  std::string source_;
+  std::filesystem::path baseDir_;
+  JobFileOptions options_;
+  std::filesystem::path outputDir_;
+  std::map<std::string, LoadedScene> scenes_;
+  std::unordered_map<std::string, Camera> cameras_;
+  std::unordered_map<std::string, std::shared_ptr<const std::vector<Light>>> lights_;
+  std::unordered_map<std::string, std::size_t> outputs_;
+  std::vector<Job> jobs_;
+};
+
+}  // namespace
+
+JobList parseJobs(const std::string& text, const std::string& source, bool jsonLines,
+                  const std::filesystem::path& baseDir, const JobFileOptions& options) {
+  Reader reader(source, baseDir, options);
+  try {
+    return jsonLines ? reader.readLines(text) : reader.readJson(text);
+  } catch (const Json::exception& e) {
+    // Every type is checked before a value is read; this is a safety net.
+    throw InputError(source, "(document)", "", e.what());
+  }
+}
+
+JobList loadJobFile(const std::filesystem::path& path, const JobFileOptions& options) {
+  const std::string name = path.string();
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status))
+    throw InputError(name, "file", name, "no such file");
+  if (std::filesystem::is_directory(status))
+    throw InputError(name, "file", name, "is a directory, not a job file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(name, "file", name, "cannot be opened for reading");
+  std::string text;
+  char chunk[1 << 14];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxJobFileBytes)
+      throw InputError(name, "file", name,
+                       "too large for a job file (limit " + std::to_string(kMaxJobFileBytes) +
+                           " bytes; use sweeps)");
+  }
+  if (in.bad()) throw InputError(name, "file", name, "read error");
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool lines = ext == ".jsonl" || ext == ".ndjson";
+  const std::filesystem::path base = std::filesystem::absolute(path).parent_path();
+  return parseJobs(text, name, lines, base, options);
+}
+
+}  // namespace facet::batch

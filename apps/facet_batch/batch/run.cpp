@@ -1,0 +1,255 @@
+#include "batch/run.hpp"
+
+#include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "batch/outputs.hpp"
+#include "facet/errors.hpp"
+#include "facet/renderer.hpp"
+
+namespace facet::batch {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// Encodes and writes images on `count` threads. push() blocks while `capacity` images wait, so
+// a slow disk holds the renderer back instead of filling memory.
+class WriterPool {
+ public:
+  struct Task {
+    const Job* job;
+    Image image;
+  };
+
+  WriterPool(int count, std::size_t capacity, const JobList& list, Progress& progress,
+             Clock::time_point processStart)
+      : capacity_(capacity), list_(list), progress_(progress), processStart_(processStart) {
+    for (int i = 0; i < count; ++i) threads_.emplace_back([this] { work(); });
+  }
+  ~WriterPool() { finish(); }
+  WriterPool(const WriterPool&) = delete;
+  WriterPool& operator=(const WriterPool&) = delete;
+
+  void push(Task task) {
+    std::unique_lock lock(mutex_);
+    spaceFree_.wait(lock, [&] { return queue_.size() < capacity_; });
+    queue_.push_back(std::move(task));
+    taskReady_.notify_one();
+  }
+
+  // Writes everything queued, then joins the threads.
+  void finish() {
+    {
+      std::lock_guard lock(mutex_);
+      closing_ = true;
+    }
+    taskReady_.notify_all();
+    for (std::thread& t : threads_)
+      if (t.joinable()) t.join();
+  }
+
+  double firstImageSeconds() const {
+    std::lock_guard lock(mutex_);
+    return firstImage_;
+  }
+
+ private:
+  void work() {
+    for (;;) {
+      std::optional<Task> task;
+      {
+        std::unique_lock lock(mutex_);
+        taskReady_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+        if (queue_.empty()) return;
+        task = std::move(queue_.front());
+        queue_.pop_front();
+        spaceFree_.notify_one();
+      }
+      write(*task);
+    }
+  }
+
+  void write(const Task& task) {
+    const Job& job = *task.job;
+    try {
+      writeImage(job.output, task.image, job.encoding);
+    } catch (const std::exception& e) {
+      // writeImage names the path; the job file and the job come first.
+      progress_.failed(list_.source + ": " + job.label + ": output = " + job.output.string() +
+                       ": " + whyOf(e));
+      return;
+    }
+    {
+      std::lock_guard lock(mutex_);
+      if (firstImage_ < 0) firstImage_ = secondsBetween(processStart_, Clock::now());
+    }
+    progress_.rendered();
+  }
+
+  static std::string whyOf(const std::exception& e) {
+    if (const auto* input = dynamic_cast<const InputError*>(&e)) {
+      const std::string what = input->what();
+      const std::size_t head =
+          input->source().size() + 2 + input->field().size() + 3 + input->value().size() + 2;
+      if (head <= what.size()) return what.substr(head);
+    }
+    return e.what();
+  }
+
+  std::size_t capacity_;
+  const JobList& list_;
+  Progress& progress_;
+  Clock::time_point processStart_;
+  mutable std::mutex mutex_;
+  std::condition_variable taskReady_;
+  std::condition_variable spaceFree_;
+  std::deque<Task> queue_;
+  bool closing_ = false;
+  double firstImage_ = -1.0;
+  std::vector<std::thread> threads_;
+};
+
+// Which outputs are complete already, checked on `threads` threads (decoding is the cost).
+std::vector<OutputCheck> checkOutputs(const std::vector<const Job*>& jobs, int threads) {
+  std::vector<OutputCheck> checks(jobs.size());
+  std::vector<std::size_t> existing;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    std::error_code error;
+    if (std::filesystem::exists(std::filesystem::symlink_status(jobs[i]->output, error)))
+      existing.push_back(i);
+  }
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < existing.size();)
+      checks[existing[k]] = checkOutput(*jobs[existing[k]]);
+  };
+  std::vector<std::thread> pool;
+  const std::size_t count =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), existing.size());
+  for (std::size_t i = 1; i < count; ++i) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  return checks;
+}
+
+}  // namespace
+
+RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
+                  const RunOptions& options, const std::atomic<int>& stopSignal) {
+  RunResult result;
+  result.jobs = jobs.size();
+
+  prepareOutputFolders(list.source, jobs);
+  removeStaleTemporaries(jobs);
+
+  // The outputs are checked while the device starts.
+  std::vector<OutputCheck> checks(jobs.size());
+  std::thread scan;
+  if (!options.overwrite)
+    scan = std::thread([&] { checks = checkOutputs(jobs, std::max(options.writers, 1)); });
+  struct JoinOnExit {
+    std::thread& t;
+    ~JoinOnExit() {
+      if (t.joinable()) t.join();
+    }
+  } joinScan{scan};
+
+  RendererOptions rendererOptions;
+  rendererOptions.device = options.device;
+  rendererOptions.validation = options.validation;
+  rendererOptions.framesInFlight = options.framesInFlight;
+  Renderer renderer(rendererOptions);
+  result.device = renderer.deviceName();
+
+  const int limit = renderer.maxImageDimension();
+  for (const Job* job : jobs) {
+    const RenderSettings& s = job->settings;
+    if (s.width > limit || s.height > limit)
+      throw InputError(list.source, job->label + ": size",
+                       std::to_string(s.width) + "x" + std::to_string(s.height),
+                       "larger than this device allows (" + std::to_string(limit) +
+                           " pixels a side on " + result.device + ")");
+  }
+  if (scan.joinable()) scan.join();
+
+  Progress progress(jobs.size(), options.progress, options.progressInterval, stderr);
+  std::vector<const Job*> todo;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (checks[i].state == OutputState::Complete) {
+      ++result.skipped;
+      continue;
+    }
+    if (checks[i].state == OutputState::Incomplete) {
+      ++result.replaced;
+      if (options.verbose)
+        progress.note(jobs[i]->label + ": " + jobs[i]->output.string() + " is incomplete (" +
+                      checks[i].why + "); rendering it again");
+    }
+    todo.push_back(jobs[i]);
+  }
+  progress.skipped(result.skipped);
+
+  {
+    WriterPool writers(std::max(options.writers, 1),
+                       2 * static_cast<std::size_t>(std::max(options.writers, 1)), list, progress,
+                       options.processStart);
+    struct InFlight {
+      FrameId frame;
+      const Job* job;
+    };
+    std::deque<InFlight> inFlight;
+    auto collectOldest = [&] {
+      const InFlight oldest = inFlight.front();
+      inFlight.pop_front();
+      Image image = renderer.collect(oldest.frame);
+      if (renderer.validationMessageCount() > 0)
+        throw VulkanError(std::to_string(renderer.validationMessageCount()) +
+                          " validation message(s) while rendering " + oldest.job->label +
+                          "; its image is not written");
+      writers.push({oldest.job, std::move(image)});
+    };
+    try {
+      for (const Job* job : todo) {
+        if (stopSignal.load() != 0) break;
+        if (!renderer.hasFreeFrame()) collectOldest();
+        const Scene scene = composeScene(*job);
+        progress.started();
+        try {
+          inFlight.push_back({renderer.submit(scene, job->settings), job});
+        } catch (const InputError& e) {
+          progress.failed(list.source + ": " + job->label + ": " + e.what());
+        }
+      }
+      while (!inFlight.empty()) collectOldest();
+    } catch (...) {
+      // Finish the images that are rendered before reporting the device failure.
+      try {
+        renderer.waitIdle();
+      } catch (...) {
+        // the device is gone; the first error is the one to report
+      }
+      writers.finish();
+      progress.stop();
+      throw;
+    }
+    writers.finish();
+    result.firstImageSeconds = writers.firstImageSeconds();
+  }
+  progress.stop();
+  result.interruptedBy = stopSignal.load();
+  result.rendered = progress.renderedCount();
+  result.failed = progress.failedCount();
+  result.renderSeconds = progress.renderSeconds();
+  result.seconds = secondsBetween(options.processStart, Clock::now());
+  return result;
+}
+
+}  // namespace facet::batch
