@@ -24,3 +24,6 @@ gtest_discover_tests(facet_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 
 # The command-line tool: exit codes and messages for bad input.
 add_subdirectory(cli)
+
+# The batch renderer: job files, kill and resume, shards, bad input.
+add_subdirectory(batch)

@@ -1,11 +1,15 @@
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <initializer_list>
 #include <string>
 #include <system_error>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "facet/errors.hpp"
@@ -97,9 +101,6 @@ void writeImage(const std::filesystem::path& path, const Image& image,
   if (given != values)
     throw InputError(where, "image", std::to_string(given) + " values",
                      "expected width * height * 4 = " + std::to_string(values));
-  // The temporary keeps the real extension so that OpenImageIO picks the right writer.
-  const std::filesystem::path temp =
-      path.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path.filename().string());
   auto out = OIIO::ImageOutput::create(where);
   if (!out)
     throw InputError(where, "output path", where,
@@ -115,29 +116,52 @@ void writeImage(const std::filesystem::path& path, const Image& image,
     spec.attribute("png:filter", pngFilterBits(options.pngFilter));
   if (hasExtension(path, {".jpg", ".jpeg"}))
     spec.attribute("Compression", "jpeg:" + std::to_string(options.jpegQuality));
-  if (!out->open(temp.string(), spec)) {
-    const std::string why = out->geterror();
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw InputError(where, "output path", where, "cannot open for writing: " + why);
-  }
+
+  // Encoded in memory first: OpenImageIO's writers do not all report a short write (a full
+  // disk), so the bytes are written here, where every write() is checked.
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  if (!out->supports("ioproxy") || !out->set_ioproxy(&memory) || !out->open(where, spec))
+    throw InputError(where, "output path", where, "cannot encode: " + out->geterror());
   // Four values per pixel in memory whatever is stored: the stride skips alpha for RGB.
   const bool ok = isFloat ? out->write_image(OIIO::TypeDesc::FLOAT, image.floats.data())
                           : out->write_image(OIIO::TypeDesc::UINT8, image.bytes.data(),
                                              4 * sizeof(std::uint8_t));
-  const bool closed = out->close();
-  if (!ok || !closed) {
-    const std::string why = out->geterror();
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw InputError(where, "output path", where, "write failed: " + why);
+  if (!out->close() || !ok)
+    throw InputError(where, "output path", where, "cannot encode: " + out->geterror());
+
+  const std::filesystem::path temp =
+      path.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path.filename().string());
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    const int code = errno;
+    throw InputError(where, "output path", where,
+                     "cannot open for writing: " + std::string(std::strerror(code)));
   }
-  std::error_code error;
-  std::filesystem::rename(temp, path, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw InputError(where, "output path", where, "cannot move into place: " + error.message());
+  auto failWrite = [&](int code) {
+    ::close(fd);
+    ::unlink(temp.c_str());
+    throw InputError(where, "output path", where,
+                     "write failed: " + std::string(std::strerror(code)) + " (nothing written)");
+  };
+  std::size_t done = 0;
+  while (done < encoded.size()) {
+    const ssize_t n = ::write(fd, encoded.data() + done, encoded.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) failWrite(n < 0 ? errno : ENOSPC);
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) {
+    const int code = errno;
+    ::unlink(temp.c_str());
+    throw InputError(where, "output path", where,
+                     "write failed: " + std::string(std::strerror(code)) + " (nothing written)");
+  }
+  if (::rename(temp.c_str(), path.c_str()) != 0) {
+    const int code = errno;
+    ::unlink(temp.c_str());
+    throw InputError(where, "output path", where,
+                     "cannot move into place: " + std::string(std::strerror(code)));
   }
 }
 

@@ -123,41 +123,67 @@ std::string withoutExceptionId(const std::string& what) {
   return what;
 }
 
-// nlohmann keeps the last of two equal keys; a job file must not. Also bounds the nesting.
+// nlohmann keeps the last of two equal keys; a job file must not. Also bounds the nesting. The
+// paths are the ones the reader uses: a top-level array is "jobs", a JSON Lines line "line N:".
 class DuplicateKeyCheck {
  public:
-  DuplicateKeyCheck(const std::string& source, std::string prefix)
-      : source_(source), prefix_(std::move(prefix)) {}
+  DuplicateKeyCheck(const std::string& source, std::string rootPath)
+      : source_(source), rootPath_(std::move(rootPath)) {}
 
   bool operator()(int depth, nlohmann::json::parse_event_t event, Json& parsed) {
     using Event = nlohmann::json::parse_event_t;
     if (depth > kMaxDepth)
-      throw InputError(source_, prefix_.empty() ? "(document)" : prefix_,
+      throw InputError(source_, frames_.empty() ? "(document)" : frames_.back().path,
                        "(nested " + std::to_string(depth) + " deep)",
                        "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
     switch (event) {
       case Event::object_start:
-        keys_.emplace_back();
+        frames_.push_back({false, childPath(false), {}, {}, 0});
         break;
-      case Event::key:
-        if (!keys_.back().insert(parsed.get<std::string>()).second)
-          throw InputError(source_, member(prefix_, parsed.get<std::string>()), "(given twice)",
+      case Event::array_start:
+        frames_.push_back({true, childPath(true), {}, {}, 0});
+        break;
+      case Event::key: {
+        Frame& frame = frames_.back();
+        frame.key = parsed.get<std::string>();
+        if (!frame.keys.insert(frame.key).second)
+          throw InputError(source_, member(frame.path, frame.key), "(given twice)",
                            "duplicate key (each key may appear once per JSON object)");
         break;
+      }
       case Event::object_end:
-        keys_.pop_back();
+      case Event::array_end:
+        frames_.pop_back();
+        elementDone();
         break;
-      default:
+      case Event::value:
+        elementDone();
         break;
     }
     return true;
   }
 
  private:
+  struct Frame {
+    bool array;
+    std::string path;
+    std::set<std::string> keys;
+    std::string key;
+    std::size_t index;
+  };
+  std::string childPath(bool array) const {
+    if (frames_.empty()) return array && rootPath_.empty() ? "jobs" : rootPath_;
+    const Frame& parent = frames_.back();
+    return parent.array ? element(parent.path, parent.index) : member(parent.path, parent.key);
+  }
+  void elementDone() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+
   static constexpr int kMaxDepth = 64;
   const std::string& source_;
-  std::string prefix_;
-  std::vector<std::set<std::string>> keys_;
+  std::string rootPath_;
+  std::vector<Frame> frames_;
 };
 
 Json parseJson(const std::string& text, const std::string& source, const std::string& prefix,
@@ -290,7 +316,8 @@ class Reader {
     const Json& v = *o.value;
     if (!v.is_number_integer()) fail(o.path, v, "expected an integer");
     const bool inRange = v.is_number_unsigned()
-                             ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(high)
+                             ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(high) &&
+                                   static_cast<std::int64_t>(v.get<std::uint64_t>()) >= low
                              : v.get<std::int64_t>() >= low && v.get<std::int64_t>() <= high;
     if (!inRange)
       fail(o.path, v, "must be in [" + std::to_string(low) + ", " + std::to_string(high) + "]");

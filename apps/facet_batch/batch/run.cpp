@@ -147,10 +147,8 @@ RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
   RunResult result;
   result.jobs = jobs.size();
 
-  prepareOutputFolders(list.source, jobs);
-  removeStaleTemporaries(jobs);
-
-  // The outputs are checked while the device starts.
+  // The outputs are checked (read only) while the device starts; nothing is written before the
+  // device has accepted every job's size.
   std::vector<OutputCheck> checks(jobs.size());
   std::thread scan;
   if (!options.overwrite)
@@ -179,6 +177,8 @@ RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
                            " pixels a side on " + result.device + ")");
   }
   if (scan.joinable()) scan.join();
+  prepareOutputFolders(list.source, jobs);
+  removeStaleTemporaries(jobs);
 
   Progress progress(jobs.size(), options.progress, options.progressInterval, stderr);
   std::vector<const Job*> todo;

@@ -1,0 +1,26 @@
+# facet_batch: the job file reader and shards without a device (facet_batch_tests), and the tool
+# as a user meets it: killed and resumed, sharded, given bad input.
+file(GLOB FACET_BATCH_TESTS CONFIGURE_DEPENDS *_test.cpp)
+add_executable(facet_batch_tests ${FACET_BATCH_TESTS})
+target_link_libraries(facet_batch_tests PRIVATE facet_batch_core facet_warnings
+                                                GTest::gtest GTest::gtest_main)
+target_compile_definitions(facet_batch_tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(facet_batch_tests DISCOVERY_TIMEOUT 60)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(batch_tool $<TARGET_FILE:facet_batch>)
+set(batch_scenes ${PROJECT_SOURCE_DIR}/scenes)
+set(batch_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+add_test(NAME batch.KillAndResumeMatchesAnUninterruptedRun
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.py
+                 ${batch_tool} ${batch_scenes} ${batch_work}/kill 20)
+add_test(NAME batch.ShardsRenderEachJobExactlyOnce
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/shard_test.py
+                 ${batch_tool} ${batch_scenes} ${batch_work}/shard)
+foreach(case malformed unknown_field missing_scene unwritable_folder size_over_device_limit
+             full_disk)
+  add_test(NAME batch.BadInput.${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.py
+                   ${batch_tool} ${batch_scenes} ${batch_work}/bad ${case})
+endforeach()
