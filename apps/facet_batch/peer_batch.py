@@ -3,7 +3,7 @@
 sphere and its projection, imported from it) rendering N images of the lecture sphere one after
 another in one process and saving each as a PNG the way peer_gl.py --out does (Pillow, RGBA,
 flipped to top-down). Prints one line: images, seconds, images/s and the time to the first image.
-usage: peer_batch.py OUT_DIR [--count 200] [--size 512] [--method phong|gouraud]"""
+usage: peer_batch.py OUT_DIR [--count 200] [--size 512] [--method phong|gouraud] [--turntable]"""
 import argparse, math, os, sys, time
 
 START = time.perf_counter()
@@ -20,6 +20,8 @@ def main():
     ap.add_argument('--size', type=int, default=512)
     ap.add_argument('--seg', type=int, default=64)
     ap.add_argument('--method', default='phong', choices=['phong', 'gouraud'])
+    ap.add_argument('--turntable', action='store_true',
+                    help='image i views the sphere from i * 360 / count degrees about +Y')
     a = ap.parse_args()
     os.makedirs(a.out_dir, exist_ok=True)
 
@@ -44,6 +46,11 @@ def main():
     first = None
     t0 = time.perf_counter()
     for i in range(a.count):
+        if a.turntable:  # the camera orbits: ModelView = T(0, 0, -3) * Ry(-angle)
+            t = -2 * math.pi * i / a.count
+            r = np.array([[math.cos(t), 0, math.sin(t), 0], [0, 1, 0, 0],
+                          [-math.sin(t), 0, math.cos(t), 0], [0, 0, 0, 1]], 'f4')
+            prog['ModelView'].write((mv @ r).T.copy().tobytes())
         fbo.clear(0, 0, 0, 1); vao.render(); ctx.finish()
         data = fbo.read(components=4)
         path = os.path.join(a.out_dir, f'peer_{i:04d}.png')
