@@ -63,8 +63,6 @@ runs = 0
 mid_write = 0
 while True:
     runs += 1
-    before = len([p for p in outputs(resumed) if not os.path.basename(p).startswith('.')]) \
-        if os.path.isdir(resumed) else 0
     process = subprocess.Popen(command(resumed), stderr=subprocess.PIPE)
     if kills < kills_wanted:
         # Anywhere from start-up to a little after the images start to appear: the delay is
