@@ -28,3 +28,6 @@ gtest_discover_tests(facet_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 add_subdirectory(cli)
 add_subdirectory(window)
 add_subdirectory(fuzz)
+
+# The batch renderer: job files, kill and resume, shards, bad input.
+add_subdirectory(batch)
