@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FACET_SANITIZE "Build Facet's own code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FACET_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FACET_BUILD_STUDY "Build the speed / accuracy study tool (apps/facet_study)" ON)
 
 # Everything comes from Debian packages; nothing is downloaded.
 find_package(Vulkan REQUIRED)
@@ -25,6 +26,10 @@ include(cmake/FacetWarnings.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
+# The independent CPU oracle (tests/oracle) serves the test suite and the study tool.
+if(FACET_BUILD_TESTS OR FACET_BUILD_STUDY)
+  add_subdirectory(tests/oracle)
+endif()
 add_subdirectory(apps)
 if(FACET_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,7 @@
 # The independent CPU oracle the test suite compares GPU images against: an edge-function
 # rasterizer that follows the GPU's conventions (reference_renderer) and an analytic
-# ray caster for spheres, planes and tori (ray_caster). It shares no shading code with the
+# ray caster for spheres, planes, tori and the teapot's Bezier patches (ray_caster,
+# bezier_surface). It shares no shading code with the
 # shaders or the engine; it reads the engine's Scene and Mesh data only.
 add_library(facet_oracle STATIC
   src/colour.cpp
@@ -8,6 +9,7 @@ add_library(facet_oracle STATIC
   src/shading.cpp
   src/draw_order.cpp
   src/reference_renderer.cpp
-  src/ray_caster.cpp)
+  src/ray_caster.cpp
+  src/bezier_surface.cpp)
 target_include_directories(facet_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facet_oracle PUBLIC facet_engine PRIVATE facet_warnings)

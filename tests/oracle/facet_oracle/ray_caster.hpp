@@ -7,8 +7,10 @@
 //  - ShapeKind::Sphere: radius shape.radius at the origin;
 //  - ShapeKind::Plane: the square of side shape.size in the XZ plane, normal +Y, both sides;
 //  - ShapeKind::Torus: around +Y, shape.majorRadius to the tube centre, shape.minorRadius of the
-//    tube (spindle tori, minor >= major, included: the surface is the whole swept tube).
-// Objects of any other kind (Cube, Teapot, Mesh) are ignored: they neither appear nor occlude.
+//    tube (spindle tori, minor >= major, included: the surface is the whole swept tube);
+//  - ShapeKind::Teapot: the Utah teapot's Bezier patches themselves, at any `level`
+//    (bezier_surface.hpp: Newton on the patches, seeded from a fine grid, in double precision).
+// Objects of any other kind (Cube, Mesh) are ignored: they neither appear nor occlude.
 // Objects with a null mesh are ignored too, since the renderer skips them, as are objects whose
 // model matrix is singular.
 //

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "facet_oracle/bezier_surface.hpp"
 #include "facet_oracle/draw_order.hpp"
 #include "facet_oracle/shading.hpp"
 #include "facet_oracle/transforms.hpp"
@@ -178,8 +179,9 @@ std::vector<SurfaceHit> intersectShape(const facet::Shape& shape, const glm::dve
       torusHits(static_cast<double>(shape.majorRadius), static_cast<double>(shape.minorRadius),
                 origin, direction, tMin, tMax, hits);
       break;
-    case facet::ShapeKind::Cube:
     case facet::ShapeKind::Teapot:
+      return utahTeapotSurface().intersect(origin, direction, tMin, tMax);
+    case facet::ShapeKind::Cube:
     case facet::ShapeKind::Mesh:
       break;
   }
@@ -201,7 +203,7 @@ RayCastImage rayCast(const facet::Scene& scene, int width, int height) {
     const facet::Object& object = scene.objects[static_cast<std::size_t>(index)];
     const facet::ShapeKind kind = object.shape.kind;
     if (kind != facet::ShapeKind::Sphere && kind != facet::ShapeKind::Plane &&
-        kind != facet::ShapeKind::Torus) {
+        kind != facet::ShapeKind::Torus && kind != facet::ShapeKind::Teapot) {
       continue;
     }
     const glm::dmat4 modelView = view * toDouble(object.model);
