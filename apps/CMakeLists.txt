@@ -1,2 +1,5 @@
 add_subdirectory(facet)
 add_subdirectory(facet_bench)
+if(FACET_BUILD_STUDY)
+  add_subdirectory(facet_study)
+endif()

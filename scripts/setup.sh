@@ -14,6 +14,7 @@ packages=(
   libgtest-dev                                  # test suite
   xvfb                                          # window tests on a machine without a display
   python3                                       # benchmark driver
+  python3-matplotlib                            # the study's charts (scripts/study.sh)
 )
 
 missing=()

@@ -1,4 +1,5 @@
 // facet: the headless renderer. Renders a scene file (or the embedded default scene) to an image.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -7,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene_loader.hpp"
@@ -24,7 +26,10 @@ Renders SCENE.json (or, without one, the embedded default scene) headless and wr
 options:
   -o, --output PATH      image to write (default: <scene name>.png; .png, .exr, .jpg, .tif)
   -s, --size WxH         image size in pixels (default 1024x512 for the default scene, else 512x512)
-  -m, --method METHOD    flat | gouraud | phong: overrides every object's method
+  -m, --method METHOD    flat | gouraud | phong: overrides every object's method; auto: per
+                         object the cheapest method and tessellation predicted within
+                         --tolerance (docs/STUDY.md), printed per object
+      --tolerance E      for --method auto: the error allowed, p99 in 1/255 (default 4)
   -f, --format FORMAT    rgba8 (default, no gamma) | srgb8 | float (use with .exr)
   -d, --device SEL       Vulkan device by index or name substring (default: $FACET_DEVICE,
                          else lavapipe); the choice is printed
@@ -41,6 +46,8 @@ struct Options {
   std::optional<std::string> output;
   std::optional<std::pair<int, int>> size;
   std::optional<facet::ShadingMethod> method;
+  bool autoMethod = false;
+  std::optional<double> tolerance;
   facet::OutputFormat format = facet::OutputFormat::Rgba8;
   std::string device;
   bool validation = false;
@@ -85,8 +92,22 @@ Options parse(int argc, char** argv) {
       options.size = {parseInt(arg, text.substr(0, x)), parseInt(arg, text.substr(x + 1))};
     } else if (arg == "-m" || arg == "--method") {
       const std::string text = value();
+      options.autoMethod = text == "auto";
       options.method = facet::parseShadingMethod(text);
-      if (!options.method) badFlag(arg, text, "expected flat, gouraud or phong");
+      if (!options.method && !options.autoMethod)
+        badFlag(arg, text, "expected flat, gouraud, phong or auto");
+    } else if (arg == "--tolerance") {
+      const std::string text = value();
+      std::size_t used = 0;
+      double tolerance = 0.0;
+      try {
+        tolerance = std::stod(text, &used);
+      } catch (const std::exception&) {
+        badFlag(arg, text, "not a number");
+      }
+      if (used != text.size() || !(tolerance > 0.0) || !std::isfinite(tolerance))
+        badFlag(arg, text, "expected a positive number (p99 error in 1/255)");
+      options.tolerance = tolerance;
     } else if (arg == "-f" || arg == "--format") {
       const std::string text = value();
       if (text == "rgba8")
@@ -113,6 +134,8 @@ Options parse(int argc, char** argv) {
       options.scene = arg;
     }
   }
+  if (options.tolerance && !options.autoMethod)
+    badFlag("--tolerance", std::to_string(*options.tolerance), "needs --method auto");
   return options;
 }
 
@@ -122,8 +145,7 @@ int run(int argc, char** argv) {
     std::fputs(facet::defaultSceneJson().c_str(), stdout);
     return kExitOk;
   }
-  const facet::Scene scene =
-      options.scene ? facet::loadSceneFile(*options.scene) : facet::defaultScene();
+  facet::Scene scene = options.scene ? facet::loadSceneFile(*options.scene) : facet::defaultScene();
 
   facet::RenderSettings settings;
   if (options.size) {
@@ -135,6 +157,17 @@ int run(int argc, char** argv) {
   }
   settings.method = options.method;
   settings.format = options.format;
+  if (options.autoMethod) {
+    const double tolerance = options.tolerance.value_or(4.0);
+    const auto choices =
+        facet::chooseAutomatically(scene, settings.width, settings.height, tolerance);
+    facet::applyChoices(scene, choices);
+    for (const facet::AutoChoice& choice : choices) {
+      if (!options.quiet)
+        std::fprintf(stderr, "facet: auto: %s\n",
+                     facet::describeChoice(scene, choice, tolerance).c_str());
+    }
+  }
 
   const std::string stem =
       options.scene ? std::filesystem::path(*options.scene).stem().string() : "facet-default";

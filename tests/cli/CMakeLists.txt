@@ -23,3 +23,9 @@ facet_cli_test(ZeroSize 2 "width = 0" --size 0x10)
 facet_cli_test(UnknownOption 2 "--frobnicate" --frobnicate)
 facet_cli_test(UnwritableOutput 2 "/nonexistent-dir/x\\.png" -s 16x16 -o /nonexistent-dir/x.png)
 facet_cli_test(UnknownDevice 1 "no device name contains" --device "no such gpu")
+facet_cli_test(AutoMethodPrintsItsChoicePerObject 0 "auto: sphere: (flat|gouraud|phong), segments [0-9]+"
+               --validation -s 64x64 --method auto --tolerance 6
+               -o ${CMAKE_CURRENT_BINARY_DIR}/lecture_sphere_auto.png
+               ${PROJECT_SOURCE_DIR}/scenes/lecture_sphere.json)
+facet_cli_test(ToleranceNeedsAutoMethod 2 "--tolerance = .*needs --method auto" --tolerance 4)
+facet_cli_test(BadTolerance 2 "--tolerance = -1" --method auto --tolerance -1)

@@ -10,6 +10,7 @@ add_library(facet_oracle STATIC
   src/draw_order.cpp
   src/reference_renderer.cpp
   src/ray_caster.cpp
-  src/bezier_surface.cpp)
+  src/bezier_surface.cpp
+  src/error_metrics.cpp)
 target_include_directories(facet_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facet_oracle PUBLIC facet_engine PRIVATE facet_warnings)

@@ -1,0 +1,113 @@
+// The automatic choice (`facet --method auto --tolerance E`): per object, the cheapest shading
+// method and, for procedural and patch surfaces, the coarsest tessellation predicted to keep the
+// error within E, where the error is the 99th percentile, over the object's interior pixels, of
+// the largest per-channel difference from the true surface (the analytic ray cast), in 1/255.
+//
+// The prediction is a model fitted to the speed / accuracy study (apps/facet_study,
+// docs/STUDY.md): the error of each method is a monotone step function, per shape kind, of one
+// number z = t^a (1 + s)^b r^c, where t is how far the shading's inputs turn across one triangle
+// (radians), s the sharpness of the lighting's lobe and r the object's radius on screen in pixels
+// (AutoModel::turnIndex; a, b and c fitted per method); the cost is linear in triangles and covered
+// pixels. The fitted model is in fitted_model.inc, written by the study.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "facet/mesh.hpp"
+#include "facet/scene.hpp"
+
+namespace facet {
+
+// What the model reads about one object in one view.
+struct AutoFeatures {
+  double normalTurn = 0.0;  // radians the surface normal turns along one mesh edge (p99)
+  double lightTurn = 0.0;   // radians the direction to the nearest point light turns along one edge
+  double viewTurn = 0.0;    // the same for the direction to the eye (0 for orthographic views)
+  double shininess = 0.0;   // the material's, where it has specular; else 0
+  double spotSharpness = 0.0;   // the sharpest spot cone lighting the object (0: none)
+  double screenRadiusPx = 0.0;  // the bounding sphere's radius on screen
+  double edgePx = 0.0;          // a typical (p95) mesh edge on screen
+  double coveredPixels = 0.0;   // pi * screenRadiusPx^2, clipped to the image
+  std::uint64_t triangles = 0;
+  ShapeKind kind = ShapeKind::Mesh;
+};
+
+// The spot cone's edge treated as a lobe of this sharpness (a spot exponent counts as itself).
+inline constexpr double kSpotEdgeSharpness = 30.0;
+
+// `highlightSampling` (default: `mesh`) is the mesh whose vertices are searched for a visible
+// highlight; the choice passes the finest candidate, so that a coarse mesh cannot hide one.
+AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mesh& mesh, int width,
+                             int height, const Mesh* highlightSampling = nullptr);
+
+// The tessellations the choice considers for a shape, coarse to fine (the grid the study sweeps).
+// Empty for shapes without a tessellation parameter (cube, mesh): only the method is chosen.
+std::vector<Shape> tessellationLadder(const Shape& shape);
+// The ladder parameter of a shape as text, e.g. "segments 32", "level 6".
+std::string tessellationText(const Shape& shape);
+
+struct AutoModel {
+  // Step function: error[i] applies for z <= zUpper[i] (ascending); beyond the last, the last.
+  struct ErrorTable {
+    std::vector<double> zUpper;
+    std::vector<double> error;
+    double lookup(double z) const;
+  };
+  struct Cost {
+    double base = 0.0;         // ms
+    double perTriangle = 0.0;  // ms
+    double perPixel = 0.0;     // ms per covered pixel
+  };
+  struct Method {
+    double turnExponent = 1.0;       // a
+    double sharpnessExponent = 0.5;  // b
+    double sizeExponent = 0.0;       // c
+    // By shape kind name ("sphere", "torus", "plane", "teapot"); "any" for every other kind.
+    std::map<std::string, ErrorTable> tables;
+    Cost cost;
+  };
+  Method methods[3];   // indexed by ShadingMethod
+  std::string source;  // where the model came from
+
+  // z = t^a (1 + s)^b max(r, 1)^c. Phong interpolates the normal and the position, so t is the
+  // normal's turn and s the shininess; flat and Gouraud sample the light and view directions once
+  // per triangle or vertex too, so t adds their turns and s is the sharper of the shininess and the
+  // spot cone.
+  double turnIndex(ShadingMethod method, const AutoFeatures& features) const;
+  double predictError(ShadingMethod method, const AutoFeatures& features) const;
+  double predictMs(ShadingMethod method, const AutoFeatures& features) const;
+};
+
+// The model fitted by the study and compiled in (engine/src/auto/fitted_model.inc).
+const AutoModel& fittedAutoModel();
+// JSON round trip (the study writes docs/study/auto_model.json). Throws InputError naming
+// `source` and the field on a malformed model.
+AutoModel parseAutoModel(const std::string& json, const std::string& source);
+std::string toJson(const AutoModel& model);
+
+struct AutoChoice {
+  std::size_t object = 0;
+  ShadingMethod method = ShadingMethod::Phong;
+  Shape shape;                       // the chosen tessellation (the object's own if no ladder)
+  std::shared_ptr<const Mesh> mesh;  // built for `shape`
+  AutoFeatures features;
+  double predictedError = 0.0;  // in 1/255 (p99 over the interior)
+  double predictedMs = 0.0;
+  bool meetsTolerance = false;  // false: nothing was predicted within E; the most accurate is used
+  double turnIndex = 0.0;       // the model's z for this choice
+};
+
+// One choice per object with a mesh. Throws InputError for a tolerance that is not positive.
+std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
+                                            double tolerance,
+                                            const AutoModel& model = fittedAutoModel());
+// Sets each chosen object's method, shape and mesh.
+void applyChoices(Scene& scene, const std::vector<AutoChoice>& choices);
+// One line, e.g. `sphere: gouraud, segments 96 (predicted p99 1.8/255 <= 4, 2.1 ms)`.
+std::string describeChoice(const Scene& scene, const AutoChoice& choice, double tolerance);
+
+}  // namespace facet

@@ -1,0 +1,383 @@
+// The automatic method and tessellation choice: features of an object in a view, the fitted
+// model's predictions, and the cheapest candidate predicted within the tolerance.
+#include "facet/auto_method.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include <glm/gtc/matrix_access.hpp>
+#include <nlohmann/json.hpp>
+
+#include "facet/errors.hpp"
+
+namespace facet {
+
+namespace {
+
+constexpr ShadingMethod kMethods[] = {ShadingMethod::Flat, ShadingMethod::Gouraud,
+                                      ShadingMethod::Phong};
+constexpr double kMinTurn = 1e-6;      // z below this is read as this (log-scale tables)
+constexpr double kFinestEdgePx = 0.5;  // finer tessellations than this on screen are not tried
+
+double percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+// The largest specular term k_s I_s (N.H)^beta (max over channels) at the front-facing vertices
+// lit from the front, in eye space; attenuation and spot cones are ignored (they only lower it).
+double specularPeak(const Scene& scene, const Object& object, const Mesh& mesh) {
+  const glm::dmat4 modelView = glm::dmat4(scene.camera.view()) * glm::dmat4(object.model);
+  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(modelView)));
+  const Material& m = object.material;
+  double peak = 0.0;
+  for (const Light& light : scene.lights) {
+    const double ks = std::max({m.specular.r * light.specular.r, m.specular.g * light.specular.g,
+                                m.specular.b * light.specular.b});
+    if (ks <= 0.0) continue;
+    const EyeSpaceLight eye = toEyeSpace(scene, light);
+    double best = 0.0;
+    for (std::size_t v = 0; v < mesh.positions.size() && v < mesh.normals.size(); ++v) {
+      const glm::dvec3 p = glm::dvec3(modelView * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0));
+      glm::dvec3 n = normalMatrix * glm::dvec3(mesh.normals[v]);
+      if (glm::dot(n, n) < 1e-12) continue;
+      n = glm::normalize(n);
+      const glm::dvec3 toEye = glm::normalize(-p);
+      if (object.twoSided && glm::dot(n, toEye) < 0.0) n = -n;
+      if (glm::dot(n, toEye) <= 0.0) continue;
+      const glm::dvec3 l = light.directional()
+                               ? glm::normalize(glm::dvec3(eye.position))
+                               : glm::normalize(glm::dvec3(eye.position) / eye.position.w - p);
+      if (glm::dot(n, l) <= 0.0) continue;
+      const glm::dvec3 h = l + toEye;
+      if (glm::dot(h, h) < 1e-12) continue;
+      best = std::max(best, std::pow(std::max(glm::dot(n, glm::normalize(h)), 0.0),
+                                     static_cast<double>(m.shininess)));
+    }
+    peak = std::max(peak, ks * best);
+  }
+  return peak;
+}
+
+}  // namespace
+
+AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mesh& mesh, int width,
+                             int height, const Mesh* highlightSampling) {
+  AutoFeatures f;
+  f.triangles = mesh.triangleCount();
+  f.kind = object.shape.kind;
+  if (mesh.positions.empty()) return f;
+  const glm::dmat4 modelView = glm::dmat4(scene.camera.view()) * glm::dmat4(object.model);
+  const glm::dmat3 linear(modelView);
+  const double scale =
+      std::max({glm::length(glm::column(linear, 0)), glm::length(glm::column(linear, 1)),
+                glm::length(glm::column(linear, 2))});
+
+  glm::dvec3 low(mesh.positions[0]), high(mesh.positions[0]);
+  for (const glm::vec3& p : mesh.positions) {
+    low = glm::min(low, glm::dvec3(p));
+    high = glm::max(high, glm::dvec3(p));
+  }
+  const glm::dvec3 centre = 0.5 * (low + high);
+  double radius = 0.0;
+  for (const glm::vec3& p : mesh.positions)
+    radius = std::max(radius, glm::length(glm::dvec3(p) - centre));
+  radius *= scale;
+  const glm::dvec3 centreEye = glm::dvec3(modelView * glm::dvec4(centre, 1.0));
+
+  std::vector<double> turns, lengths;
+  turns.reserve(mesh.indices.size());
+  lengths.reserve(mesh.indices.size());
+  const bool hasNormals = mesh.normals.size() == mesh.positions.size();
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = mesh.indices[t + static_cast<std::size_t>(e)];
+      const std::uint32_t b = mesh.indices[t + static_cast<std::size_t>((e + 1) % 3)];
+      if (a >= mesh.positions.size() || b >= mesh.positions.size()) continue;
+      const double length =
+          glm::length(glm::dvec3(mesh.positions[a]) - glm::dvec3(mesh.positions[b])) * scale;
+      if (length <= 0.0) continue;  // a collapsed edge (a pole or a patch's degenerate corner)
+      lengths.push_back(length);
+      if (hasNormals) {
+        const glm::dvec3 na(mesh.normals[a]), nb(mesh.normals[b]);
+        if (glm::dot(na, na) > 1e-12 && glm::dot(nb, nb) > 1e-12)
+          turns.push_back(angleBetween(na, nb));
+      }
+    }
+  }
+  f.normalTurn = percentile(turns, 0.99);
+  const double edge = percentile(lengths, 0.95);
+  const double nearDistance = 0.25 * std::max(radius, 1e-9);
+
+  const bool specular =
+      object.material.hasSpecular() &&
+      specularPeak(scene, object, highlightSampling ? *highlightSampling : mesh) >= 0.5 / 255.0;
+  if (specular) f.shininess = object.material.shininess;
+  for (const Light& light : scene.lights) {
+    if (light.directional()) continue;
+    const EyeSpaceLight eye = toEyeSpace(scene, light);
+    const glm::dvec3 position = glm::dvec3(eye.position) / eye.position.w;
+    const double distance = std::max(glm::length(position - centreEye) - radius, nearDistance);
+    f.lightTurn = std::max(f.lightTurn, edge / distance);
+    if (light.spot()) {
+      f.spotSharpness = std::max({f.spotSharpness, double(light.spotExponent), kSpotEdgeSharpness});
+    }
+  }
+  const bool perspective = scene.camera.projection == Camera::Projection::Perspective;
+  if (perspective && specular) {
+    f.viewTurn = edge / std::max(glm::length(centreEye) - radius, nearDistance);
+  }
+
+  // On screen: pixels per unit length at the object's depth.
+  double pixelsPerUnit = 0.0;
+  if (perspective) {
+    const double depth = -centreEye.z;
+    const double halfHeight = std::tan(glm::radians(double(scene.camera.fovYDegrees)) / 2.0);
+    pixelsPerUnit = depth > radius ? 0.5 * height / (depth * halfHeight)
+                                   : 0.5 * height / (std::max(radius, 1e-9) * halfHeight);
+  } else {
+    pixelsPerUnit = height / std::max(double(scene.camera.orthoHeight), 1e-9);
+  }
+  f.screenRadiusPx = radius * pixelsPerUnit;
+  f.edgePx = edge * pixelsPerUnit;
+  f.coveredPixels = std::min(std::numbers::pi * f.screenRadiusPx * f.screenRadiusPx,
+                             static_cast<double>(width) * static_cast<double>(height));
+  return f;
+}
+
+std::vector<Shape> tessellationLadder(const Shape& shape) {
+  std::vector<Shape> ladder;
+  const auto add = [&](auto set) {
+    Shape s = shape;
+    set(s);
+    ladder.push_back(s);
+  };
+  switch (shape.kind) {
+    case ShapeKind::Sphere:
+      for (int n : {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256})
+        add([n](Shape& s) { s.segments = n, s.rings = n / 2; });
+      break;
+    case ShapeKind::Torus:
+      for (int n : {6, 8, 12, 16, 24, 32, 48, 64, 96})
+        add([n](Shape& s) { s.minorSegments = n, s.majorSegments = 2 * n; });
+      break;
+    case ShapeKind::Plane:
+      for (int n : {1, 2, 4, 8, 16, 32, 64}) add([n](Shape& s) { s.divisions = n; });
+      break;
+    case ShapeKind::Teapot:
+      for (int n : {1, 2, 3, 4, 6, 8, 12, 16, 24}) add([n](Shape& s) { s.level = n; });
+      break;
+    case ShapeKind::Cube:
+    case ShapeKind::Mesh:
+      break;
+  }
+  return ladder;
+}
+
+std::string tessellationText(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::Sphere:
+      return "segments " + std::to_string(shape.segments);
+    case ShapeKind::Torus:
+      return "segments " + std::to_string(shape.majorSegments) + "x" +
+             std::to_string(shape.minorSegments);
+    case ShapeKind::Plane:
+      return "divisions " + std::to_string(shape.divisions);
+    case ShapeKind::Teapot:
+      return "level " + std::to_string(shape.level);
+    case ShapeKind::Cube:
+    case ShapeKind::Mesh:
+      break;
+  }
+  return "its own mesh";
+}
+
+double AutoModel::ErrorTable::lookup(double z) const {
+  if (error.empty()) return 1e9;
+  for (std::size_t i = 0; i < zUpper.size(); ++i) {
+    if (z <= zUpper[i]) return error[i];
+  }
+  return error.back();
+}
+
+double AutoModel::turnIndex(ShadingMethod method, const AutoFeatures& f) const {
+  const Method& m = methods[static_cast<std::size_t>(method)];
+  const bool phong = method == ShadingMethod::Phong;
+  const double turn = phong ? f.normalTurn : f.normalTurn + f.lightTurn + f.viewTurn;
+  const double sharpness = phong ? f.shininess : std::max(f.shininess, f.spotSharpness);
+  return std::max(std::pow(turn, m.turnExponent) * std::pow(1.0 + sharpness, m.sharpnessExponent) *
+                      std::pow(std::max(f.screenRadiusPx, 1.0), m.sizeExponent),
+                  kMinTurn);
+}
+
+double AutoModel::predictError(ShadingMethod method, const AutoFeatures& features) const {
+  const Method& m = methods[static_cast<std::size_t>(method)];
+  auto table = m.tables.find(toString(features.kind));
+  if (table == m.tables.end()) table = m.tables.find("any");
+  if (table == m.tables.end()) return 1e9;
+  return table->second.lookup(turnIndex(method, features));
+}
+
+double AutoModel::predictMs(ShadingMethod method, const AutoFeatures& features) const {
+  const Cost& c = methods[static_cast<std::size_t>(method)].cost;
+  return c.base + c.perTriangle * static_cast<double>(features.triangles) +
+         c.perPixel * features.coveredPixels;
+}
+
+AutoModel parseAutoModel(const std::string& text, const std::string& source) {
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, "(document)", "(not JSON)", e.what());
+  }
+  AutoModel model;
+  model.source = source;
+  std::string field = "methods";
+  try {
+    if (json.contains("source")) model.source = json.at("source").get<std::string>();
+    for (ShadingMethod method : kMethods) {
+      const std::string name = toString(method);
+      field = "methods." + name;
+      const nlohmann::json& m = json.at("methods").at(name);
+      AutoModel::Method& out = model.methods[static_cast<std::size_t>(method)];
+      out.turnExponent = m.at("turn_exponent").get<double>();
+      out.sharpnessExponent = m.at("sharpness_exponent").get<double>();
+      out.sizeExponent = m.at("size_exponent").get<double>();
+      out.cost.base = m.at("cost").at("base").get<double>();
+      out.cost.perTriangle = m.at("cost").at("per_triangle").get<double>();
+      out.cost.perPixel = m.at("cost").at("per_pixel").get<double>();
+      for (const auto& [kind, t] : m.at("tables").items()) {
+        field = "methods." + name + ".tables." + kind;
+        AutoModel::ErrorTable table;
+        table.zUpper = t.at("z_upper").get<std::vector<double>>();
+        table.error = t.at("p99").get<std::vector<double>>();
+        if (table.zUpper.size() != table.error.size() || table.error.empty() ||
+            !std::is_sorted(table.zUpper.begin(), table.zUpper.end())) {
+          throw InputError(source, field + ".z_upper",
+                           std::to_string(table.zUpper.size()) + " values",
+                           "must be ascending and as long as p99, and not empty");
+        }
+        out.tables[kind] = std::move(table);
+      }
+      if (!out.tables.count("any")) {
+        throw InputError(source, "methods." + name + ".tables.any", "(missing)",
+                         "the table for shapes without their own is required");
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, field, "(malformed)", e.what());
+  }
+  return model;
+}
+
+std::string toJson(const AutoModel& model) {
+  nlohmann::ordered_json json;
+  json["source"] = model.source;
+  for (ShadingMethod method : kMethods) {
+    const AutoModel::Method& m = model.methods[static_cast<std::size_t>(method)];
+    nlohmann::ordered_json out;
+    out["turn_exponent"] = m.turnExponent;
+    out["sharpness_exponent"] = m.sharpnessExponent;
+    out["size_exponent"] = m.sizeExponent;
+    out["cost"] = {{"base", m.cost.base},
+                   {"per_triangle", m.cost.perTriangle},
+                   {"per_pixel", m.cost.perPixel}};
+    for (const auto& [kind, table] : m.tables) {
+      out["tables"][kind] = {{"z_upper", table.zUpper}, {"p99", table.error}};
+    }
+    json["methods"][toString(method)] = out;
+  }
+  return json.dump(1);
+}
+
+const AutoModel& fittedAutoModel() {
+  static const AutoModel model = parseAutoModel(
+#include "auto/fitted_model.inc"
+      , "engine/src/auto/fitted_model.inc");
+  return model;
+}
+
+std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
+                                            double tolerance, const AutoModel& model) {
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+    throw InputError("<command line>", "--tolerance", std::to_string(tolerance),
+                     "must be a positive number (in 1/255)");
+  }
+  std::vector<AutoChoice> choices;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& object = scene.objects[i];
+    if (!object.mesh) continue;
+    std::vector<std::pair<Shape, std::shared_ptr<const Mesh>>> candidates;
+    const std::vector<Shape> ladder = tessellationLadder(object.shape);
+    if (ladder.empty()) {
+      candidates.emplace_back(object.shape, object.mesh);
+    } else {
+      for (const Shape& shape : ladder) candidates.emplace_back(shape, buildMesh(shape));
+    }
+    AutoChoice best, accurate;
+    bool haveBest = false, haveAccurate = false;
+    const Mesh& finest = *candidates.back().second;
+    for (const auto& [shape, mesh] : candidates) {
+      const AutoFeatures features = measureFeatures(scene, object, *mesh, width, height, &finest);
+      for (ShadingMethod method : kMethods) {
+        AutoChoice c{i,
+                     method,
+                     shape,
+                     mesh,
+                     features,
+                     model.predictError(method, features),
+                     model.predictMs(method, features),
+                     false};
+        if (c.predictedError <= tolerance && (!haveBest || c.predictedMs < best.predictedMs)) {
+          best = c;
+          best.meetsTolerance = true;
+          haveBest = true;
+        }
+        if (!haveAccurate || c.predictedError < accurate.predictedError ||
+            (c.predictedError == accurate.predictedError && c.predictedMs < accurate.predictedMs)) {
+          accurate = c;
+          haveAccurate = true;
+        }
+      }
+      // Finer than half a pixel per edge draws the same image at a higher cost.
+      if (features.edgePx < kFinestEdgePx) break;
+    }
+    choices.push_back(haveBest ? best : accurate);
+  }
+  return choices;
+}
+
+void applyChoices(Scene& scene, const std::vector<AutoChoice>& choices) {
+  for (const AutoChoice& choice : choices) {
+    Object& object = scene.objects.at(choice.object);
+    object.method = choice.method;
+    object.shape = choice.shape;
+    object.mesh = choice.mesh;
+  }
+}
+
+std::string describeChoice(const Scene& scene, const AutoChoice& choice, double tolerance) {
+  const Object& object = scene.objects.at(choice.object);
+  const std::string name =
+      object.name.empty() ? "object " + std::to_string(choice.object) : object.name;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s: %s, %s (%llu triangles): predicted p99 %.2f/255 %s %g, z %.3g, %.2f ms",
+                name.c_str(), toString(choice.method), tessellationText(choice.shape).c_str(),
+                static_cast<unsigned long long>(choice.features.triangles), choice.predictedError,
+                choice.meetsTolerance ? "<=" : "> (nothing predicted within; the most accurate)",
+                tolerance, choice.turnIndex, choice.predictedMs);
+  return line;
+}
+
+}  // namespace facet
