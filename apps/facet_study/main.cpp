@@ -564,6 +564,56 @@ int run(int argc, char** argv) {
     return l;
   };
 
+  // 0. The peer: its images of the lecture sphere against the same ray cast, and Facet's same
+  // configuration timed in this run, first, so as close as may be to the peer's own run.
+  std::vector<Point> peer;
+  std::ostringstream peerJson;
+  if (peerFile) {
+    std::ifstream in(*peerFile);
+    if (!in) throw facet::InputError(peerFile->string(), "(file)", "(unreadable)", "cannot open");
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty()) continue;
+      // {"method":"phong","size":512,"seg":64,"draw_ms":5.2,"image":"path"}
+      const auto field = [&](const std::string& name) {
+        const auto at = line.find("\"" + name + "\":");
+        if (at == std::string::npos)
+          throw facet::InputError(peerFile->string(), name, line, "missing");
+        std::string value = line.substr(at + name.size() + 3);
+        value = value.substr(0, value.find_first_of(",}"));
+        if (!value.empty() && value.front() == '"') value = value.substr(1, value.size() - 2);
+        return value;
+      };
+      const std::string methodName = field("method");
+      const auto method = facet::parseShadingMethod(methodName);
+      if (!method) throw facet::InputError(peerFile->string(), "method", methodName, "unknown");
+      Case c;
+      c.scene = "sphere";
+      c.lectureLight = true;
+      c.shininess = 100.0;
+      c.size = std::stoi(field("size"));
+      facet::Shape shape = baseShape("sphere");
+      shape.segments = std::stoi(field("seg"));
+      shape.rings = shape.segments / 2;
+      Point facetPoint = study.measure("peer-facet", c, shape, *method, true);
+      const facet::Scene scene = buildScene(c, shape, study.mesh(shape));
+      facet::Image peerImage = facet::readImage(field("image"));
+      // The peer clears to opaque black; its uncovered pixels are the background there.
+      const auto peerError =
+          facet::oracle::measureError(peerImage, study.truth(c, scene), {0, 0, 0, 1}, 0);
+      char row[512];
+      std::snprintf(
+          row, sizeof row,
+          "%s{\"method\":\"%s\",\"size\":%d,\"segments\":%d,\"peer_draw_ms\":%s,"
+          "\"peer_p99\":%.2f,\"peer_mean\":%.4f,\"peer_max\":%.1f,\"facet_ms\":%.4f,"
+          "\"facet_gpu_ms\":%.4f,\"facet_p99\":%.2f,\"facet_mean\":%.4f,\"facet_max\":%.1f}",
+          peer.empty() ? "" : ",\n  ", methodName.c_str(), c.size, shape.segments,
+          field("draw_ms").c_str(), peerError.p99, peerError.mean, peerError.max, facetPoint.ms,
+          facetPoint.gpuMs, facetPoint.error.p99, facetPoint.error.mean, facetPoint.error.max);
+      peerJson << row;
+      peer.push_back(facetPoint);
+    }
+  }
+
   // 1. Training sweep: 4 scenes x 4 light placements x shininess x tessellation x method, 256^2.
   std::vector<Point> train;
   for (const std::string& scene : scenes) {
@@ -796,56 +846,6 @@ int run(int argc, char** argv) {
           cheapest ? cheapest->error.p99 : 0.0, cheapest ? cheapest->ms : 0.0,
           cheapest ? int(picked->error.p99 <= e) : -1, cheapest ? picked->ms / cheapest->ms : 0.0);
       autoCsv << row;
-    }
-  }
-
-  // 6. The peer: its images of the lecture sphere against the same ray cast, and Facet's same
-  // configuration timed in this run.
-  std::vector<Point> peer;
-  std::ostringstream peerJson;
-  if (peerFile) {
-    std::ifstream in(*peerFile);
-    if (!in) throw facet::InputError(peerFile->string(), "(file)", "(unreadable)", "cannot open");
-    for (std::string line; std::getline(in, line);) {
-      if (line.empty()) continue;
-      // {"method":"phong","size":512,"seg":64,"draw_ms":5.2,"image":"path"}
-      const auto field = [&](const std::string& name) {
-        const auto at = line.find("\"" + name + "\":");
-        if (at == std::string::npos)
-          throw facet::InputError(peerFile->string(), name, line, "missing");
-        std::string value = line.substr(at + name.size() + 3);
-        value = value.substr(0, value.find_first_of(",}"));
-        if (!value.empty() && value.front() == '"') value = value.substr(1, value.size() - 2);
-        return value;
-      };
-      const std::string methodName = field("method");
-      const auto method = facet::parseShadingMethod(methodName);
-      if (!method) throw facet::InputError(peerFile->string(), "method", methodName, "unknown");
-      Case c;
-      c.scene = "sphere";
-      c.lectureLight = true;
-      c.shininess = 100.0;
-      c.size = std::stoi(field("size"));
-      facet::Shape shape = baseShape("sphere");
-      shape.segments = std::stoi(field("seg"));
-      shape.rings = shape.segments / 2;
-      Point facetPoint = study.measure("peer-facet", c, shape, *method, true);
-      const facet::Scene scene = buildScene(c, shape, study.mesh(shape));
-      facet::Image peerImage = facet::readImage(field("image"));
-      // The peer clears to opaque black; its uncovered pixels are the background there.
-      const auto peerError =
-          facet::oracle::measureError(peerImage, study.truth(c, scene), {0, 0, 0, 1}, 0);
-      char row[512];
-      std::snprintf(
-          row, sizeof row,
-          "%s{\"method\":\"%s\",\"size\":%d,\"segments\":%d,\"peer_draw_ms\":%s,"
-          "\"peer_p99\":%.2f,\"peer_mean\":%.4f,\"peer_max\":%.1f,\"facet_ms\":%.4f,"
-          "\"facet_gpu_ms\":%.4f,\"facet_p99\":%.2f,\"facet_mean\":%.4f,\"facet_max\":%.1f}",
-          peer.empty() ? "" : ",\n  ", methodName.c_str(), c.size, shape.segments,
-          field("draw_ms").c_str(), peerError.p99, peerError.mean, peerError.max, facetPoint.ms,
-          facetPoint.gpuMs, facetPoint.error.p99, facetPoint.error.mean, facetPoint.error.max);
-      peerJson << row;
-      peer.push_back(facetPoint);
     }
   }
 

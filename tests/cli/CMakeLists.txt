@@ -29,3 +29,9 @@ facet_cli_test(AutoMethodPrintsItsChoicePerObject 0 "auto: sphere: (flat|gouraud
                ${PROJECT_SOURCE_DIR}/scenes/lecture_sphere.json)
 facet_cli_test(ToleranceNeedsAutoMethod 2 "--tolerance = .*needs --method auto" --tolerance 4)
 facet_cli_test(BadTolerance 2 "--tolerance = -1" --method auto --tolerance -1)
+
+# The study tool end to end on a cut-down sweep (the full one is scripts/study.sh).
+if(TARGET facet_study)
+  add_test(NAME study.QuickSweepRuns
+           COMMAND facet_study --quick --frames 2 --out ${CMAKE_CURRENT_BINARY_DIR}/study-quick)
+endif()

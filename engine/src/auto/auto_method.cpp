@@ -337,7 +337,8 @@ std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int h
                      features,
                      model.predictError(method, features),
                      model.predictMs(method, features),
-                     false};
+                     false,
+                     model.turnIndex(method, features)};
         if (c.predictedError <= tolerance && (!haveBest || c.predictedMs < best.predictedMs)) {
           best = c;
           best.meetsTolerance = true;

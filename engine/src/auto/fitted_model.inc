@@ -8,8 +8,8 @@ R"json({
    "sharpness_exponent": 0.0,
    "size_exponent": 0.5,
    "cost": {
-    "base": 0.16953843114969738,
-    "per_triangle": 0.0005317670483296031,
+    "base": 0.2383740105382955,
+    "per_triangle": 0.0003824704155976401,
     "per_pixel": 0.0
    },
    "tables": {
@@ -474,8 +474,8 @@ R"json({
    "sharpness_exponent": 0.25,
    "size_exponent": 0.5,
    "cost": {
-    "base": 0.19434608031655776,
-    "per_triangle": 0.0004009713008190854,
+    "base": 0.25936776701566244,
+    "per_triangle": 0.0003055846990017483,
     "per_pixel": 0.0
    },
    "tables": {
@@ -1060,9 +1060,9 @@ R"json({
    "sharpness_exponent": 0.0,
    "size_exponent": 0.5,
    "cost": {
-    "base": 0.43926577705375003,
-    "per_triangle": 0.0005725634554503501,
-    "per_pixel": 8.739683070517935e-06
+    "base": 0.6878420139669714,
+    "per_triangle": 0.00040820383316989575,
+    "per_pixel": 6.616011443318649e-06
    },
    "tables": {
     "any": {
