@@ -538,7 +538,15 @@ int run(int argc, char** argv) {
     } else if (arg == "--quick") {
       quick = true;
     } else if (arg == "--frames") {
-      frames = std::stoi(next());
+      const std::string text = next();
+      std::size_t used = 0;
+      try {
+        frames = std::stoi(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || frames < 1 || frames > 1000)
+        throw facet::InputError("<command line>", arg, text, "expected an integer in [1, 1000]");
     } else if (arg == "-h" || arg == "--help") {
       std::puts(
           "usage: facet_study --out DIR [--model-source FILE.inc] [--peer FILE.jsonl] [--quick]"
