@@ -15,6 +15,7 @@ packages=(
   clang libclang-rt-14-dev                      # loader fuzzing (scripts/fuzz.sh): libFuzzer
   xvfb xauth                                    # window tests on a machine without a display
   python3                                       # benchmark driver
+  python3-matplotlib                            # the study's charts (scripts/study.sh)
 )
 
 missing=()

@@ -34,3 +34,17 @@ facet_cli_test(BadGltfNamesFileFieldAndValue 2
 facet_cli_test(UnknownLightFalloff 2 "--light-falloff = physical" --light-falloff physical)
 facet_cli_test(UnknownGltfCamera 2 "cameras = \"tele\": no camera has this name"
                --camera tele -o ${CMAKE_CURRENT_BINARY_DIR}/never.png ${gltf_cases}/box01.glb)
+
+# --method auto (docs/STUDY.md).
+facet_cli_test(AutoMethodPrintsItsChoicePerObject 0 "auto: sphere: (flat|gouraud|phong), segments [0-9]+"
+               --validation -s 64x64 --method auto --tolerance 6
+               -o ${CMAKE_CURRENT_BINARY_DIR}/lecture_sphere_auto.png
+               ${PROJECT_SOURCE_DIR}/scenes/lecture_sphere.json)
+facet_cli_test(ToleranceNeedsAutoMethod 2 "--tolerance = .*needs --method auto" --tolerance 4)
+facet_cli_test(BadTolerance 2 "--tolerance = -1" --method auto --tolerance -1)
+
+# The study tool end to end on a cut-down sweep (the full one is scripts/study.sh).
+if(TARGET facet_study)
+  add_test(NAME study.QuickSweepRuns
+           COMMAND facet_study --quick --frames 2 --out ${CMAKE_CURRENT_BINARY_DIR}/study-quick)
+endif()
