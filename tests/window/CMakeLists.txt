@@ -1,17 +1,19 @@
-# The window: facet_view under Xvfb (xvfb-run, Debian's xvfb and xauth), driven by scripts, its
-# screenshots compared with the headless renderer and the CPU reference. Each test starts its own
-# X server; RESOURCE_LOCK keeps them from racing for a display number under ctest -j.
+# The window: facet_view under Xvfb (Debian's xvfb), driven by scripts, its screenshots compared
+# with the headless renderer and the CPU reference. Each run starts an X server of its own
+# (xvfb.sh, the display number chosen by the server); RESOURCE_LOCK only keeps the window tests
+# from competing with each other for the two cores.
 # The controls and the script parser, without a window.
 add_executable(facet_view_unit_tests controls_test.cpp)
 target_link_libraries(facet_view_unit_tests PRIVATE facet_view_core facet_warnings GTest::gtest
                                                     GTest::gtest_main)
 gtest_discover_tests(facet_view_unit_tests DISCOVERY_TIMEOUT 60)
 
-find_program(XVFB_RUN xvfb-run)
-if(NOT XVFB_RUN)
-  message(WARNING "xvfb-run not found (Debian: xvfb, xauth): the window tests are not built")
+find_program(XVFB Xvfb)
+if(NOT XVFB)
+  message(WARNING "Xvfb not found (Debian: xvfb): the window tests are not built")
   return()
 endif()
+set(xvfb_sh ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
 
 add_executable(facet_window_tests window_test.cpp ../support/gpu_test.cpp
                                   ../support/image_compare.cpp)
@@ -21,7 +23,7 @@ target_link_libraries(facet_window_tests PRIVATE facet::engine facet_oracle face
 target_compile_definitions(facet_window_tests PRIVATE
   FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FACET_VIEW_BINARY="$<TARGET_FILE:facet_view>"
-  FACET_XVFB_RUN="${XVFB_RUN}")
+  FACET_XVFB_SH="${xvfb_sh}")
 add_dependencies(facet_window_tests facet_view)
 gtest_discover_tests(facet_window_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS window RESOURCE_LOCK xvfb TIMEOUT 120)
@@ -29,7 +31,7 @@ gtest_discover_tests(facet_window_tests DISCOVERY_TIMEOUT 60
 # The viewer as a user meets it: help, exit codes and messages.
 set(expect "${PROJECT_SOURCE_DIR}/tests/cli/expect.sh")
 set(view $<TARGET_FILE:facet_view>)
-set(xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -nolisten tcp")
+set(xvfb ${xvfb_sh})
 function(facet_view_test name code pattern)
   add_test(NAME view.${name} COMMAND "${expect}" ${code} "${pattern}" -- ${ARGN})
   set_tests_properties(view.${name} PROPERTIES LABELS window RESOURCE_LOCK xvfb)

@@ -43,13 +43,9 @@ ViewerRun runViewer(const std::string& script, const std::string& extra = "") {
   std::filesystem::create_directories(run.dir);
   const std::filesystem::path scriptPath = run.dir / "script.txt";
   std::ofstream(scriptPath) << script;
-  // A server number of our own to start from: parallel runs need not race for the same one.
-  const int server = 90 + static_cast<int>(::getpid() % 800);
-  const std::string command = std::string(FACET_XVFB_RUN) + " -a -n " + std::to_string(server) +
-                              " -s '-screen 0 1280x1024x24 -nolisten tcp' " +
-                              quoted(FACET_VIEW_BINARY) + " --validation --script " +
-                              quoted(scriptPath.string()) + " --output-dir " +
-                              quoted(run.dir.string()) + " " + extra + " 2>&1";
+  const std::string command = quoted(FACET_XVFB_SH) + " " + quoted(FACET_VIEW_BINARY) +
+                              " --validation --script " + quoted(scriptPath.string()) +
+                              " --output-dir " + quoted(run.dir.string()) + " " + extra + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
   char buffer[4096];
