@@ -1,3 +1,7 @@
+# Flag parsing shared by the command-line tools (header only).
+add_library(facet_cli INTERFACE)
+target_include_directories(facet_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
 add_subdirectory(facet)
 add_subdirectory(facet_bench)
 add_subdirectory(facet_view)

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "command_line.hpp"
 #include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
@@ -15,6 +16,10 @@
 #include "facet/scene_loader.hpp"
 
 namespace {
+
+using facet::cli::badFlag;
+using facet::cli::parseInteger;
+using facet::cli::parseSize;
 
 constexpr int kExitOk = 0;
 constexpr int kExitRenderError = 1;  // Vulkan or device failure
@@ -67,23 +72,6 @@ struct Options {
   facet::GltfOptions gltf;
 };
 
-[[noreturn]] void badFlag(const std::string& flag, const std::string& value,
-                          const std::string& why) {
-  throw facet::InputError("<command line>", flag, value.empty() ? "(missing)" : value, why);
-}
-
-int parseInt(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  int value = 0;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    badFlag(flag, text, "not an integer");
-  }
-  if (used != text.size()) badFlag(flag, text, "not an integer");
-  return value;
-}
-
 Options parse(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
@@ -98,10 +86,7 @@ Options parse(int argc, char** argv) {
     } else if (arg == "-o" || arg == "--output") {
       options.output = value();
     } else if (arg == "-s" || arg == "--size") {
-      const std::string text = value();
-      const auto x = text.find('x');
-      if (x == std::string::npos) badFlag(arg, text, "expected WxH, e.g. 512x512");
-      options.size = {parseInt(arg, text.substr(0, x)), parseInt(arg, text.substr(x + 1))};
+      options.size = parseSize(arg, value());
     } else if (arg == "-m" || arg == "--method") {
       const std::string text = value();
       options.autoMethod = text == "auto";
@@ -152,7 +137,7 @@ Options parse(int argc, char** argv) {
         badFlag(arg, text, "expected flat or smooth");
     } else if (arg == "--crease") {
       const std::string text = value();
-      const int degrees = parseInt(arg, text);
+      const auto degrees = parseInteger(arg, text);
       if (degrees < 0 || degrees > 180) badFlag(arg, text, "expected 0 to 180 degrees");
       options.gltf.creaseAngleDegrees = static_cast<float>(degrees);
     } else if (arg == "--light-falloff") {

@@ -9,4 +9,4 @@ target_link_libraries(facet_batch_core
   PRIVATE facet_warnings nlohmann_json::nlohmann_json)
 
 add_executable(facet_batch main.cpp)
-target_link_libraries(facet_batch PRIVATE facet_batch_core facet_warnings)
+target_link_libraries(facet_batch PRIVATE facet_batch_core facet_cli facet_warnings)

@@ -16,9 +16,13 @@
 #include "batch/progress.hpp"
 #include "batch/run.hpp"
 #include "batch/shard.hpp"
+#include "command_line.hpp"
 #include "facet/errors.hpp"
 
 namespace {
+
+using facet::cli::badFlag;
+using facet::cli::parseInteger;
 
 constexpr int kExitOk = 0;
 constexpr int kExitDevice = 1;      // Vulkan or device failure; the run stopped
@@ -74,25 +78,6 @@ struct Options {
   bool verbose = false;
 };
 
-[[noreturn]] void badFlag(const std::string& flag, const std::string& value,
-                          const std::string& why) {
-  throw facet::InputError("<command line>", flag, value.empty() ? "(missing)" : value, why);
-}
-
-int parseInt(const std::string& flag, const std::string& text, int low, int high) {
-  std::size_t used = 0;
-  int value = 0;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    badFlag(flag, text, "not an integer");
-  }
-  if (used != text.size()) badFlag(flag, text, "not an integer");
-  if (value < low || value > high)
-    badFlag(flag, text, "must be in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
-  return value;
-}
-
 Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
@@ -115,9 +100,9 @@ Options parse(int argc, char** argv) {
     } else if (arg == "--list") {
       o.list = true;
     } else if (arg == "-j" || arg == "--writers") {
-      o.writers = parseInt(arg, value(), 1, 256);
+      o.writers = static_cast<int>(parseInteger(arg, value(), 1, 256));
     } else if (arg == "--frames-in-flight") {
-      o.framesInFlight = parseInt(arg, value(), 1, facet::kMaxFramesInFlight);
+      o.framesInFlight = static_cast<int>(parseInteger(arg, value(), 1, facet::kMaxFramesInFlight));
     } else if (arg == "--shader-cache") {
       o.shaderCache = value();
       if (o.shaderCache->empty()) badFlag(arg, "", "needs a folder");

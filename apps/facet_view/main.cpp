@@ -13,6 +13,7 @@
 #include <GLFW/glfw3.h>
 
 #include "bindings.hpp"
+#include "command_line.hpp"
 #include "controls.hpp"
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
@@ -24,6 +25,10 @@
 #include "script.hpp"
 
 namespace {
+
+using facet::cli::badFlag;
+using facet::cli::parseInteger;
+using facet::cli::parseSize;
 
 constexpr int kExitOk = 0;
 constexpr int kExitDevice = 1;  // no Vulkan, no usable device, a failed call, a validation message
@@ -76,27 +81,6 @@ class WindowSystemError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-[[noreturn]] void badFlag(const std::string& flag, const std::string& value,
-                          const std::string& why) {
-  throw facet::InputError("<command line>", flag, value.empty() ? "(missing)" : value, why);
-}
-
-long long parseInteger(const std::string& flag, const std::string& text, long long minimum,
-                       long long maximum) {
-  std::size_t used = 0;
-  long long value = 0;
-  try {
-    value = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    badFlag(flag, text, "not an integer");
-  }
-  if (used != text.size()) badFlag(flag, text, "not an integer");
-  if (value < minimum || value > maximum)
-    badFlag(flag, text,
-            "must be in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]");
-  return value;
-}
-
 Options parse(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
@@ -110,11 +94,7 @@ Options parse(int argc, char** argv) {
       std::fputs(facet::view::controlsHelp().c_str(), stdout);
       std::exit(kExitOk);
     } else if (arg == "-s" || arg == "--size") {
-      const std::string text = value();
-      const auto x = text.find('x');
-      if (x == std::string::npos) badFlag(arg, text, "expected WxH, e.g. 640x480");
-      options.size = {static_cast<int>(parseInteger(arg, text.substr(0, x), 1, 16384)),
-                      static_cast<int>(parseInteger(arg, text.substr(x + 1), 1, 16384))};
+      options.size = parseSize(arg, value(), 1, 16384);
     } else if (arg == "-d" || arg == "--device") {
       options.device = value();
     } else if (arg == "--validation") {

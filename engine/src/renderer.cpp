@@ -16,6 +16,7 @@
 #include "gpu_layout.hpp"
 #include "pipeline_library.hpp"
 #include "renderer_internal.hpp"
+#include "vk/barrier.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 #include "vk/resources.hpp"
@@ -64,27 +65,6 @@ gpu::MaterialData toGpu(const Material& m) {
 std::uint32_t lightKind(const Light& light) {
   if (light.directional()) return 0;
   return light.spot() ? 2 : 1;
-}
-
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
-                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout from,
-                  VkImageLayout to) {
-  VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = srcStage;
-  barrier.srcAccessMask = srcAccess;
-  barrier.dstStageMask = dstStage;
-  barrier.dstAccessMask = dstAccess;
-  barrier.oldLayout = from;
-  barrier.newLayout = to;
-  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.image = image;
-  barrier.subresourceRange = {aspect, 0, 1, 0, 1};
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.imageMemoryBarrierCount = 1;
-  dependency.pImageMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dependency);
 }
 
 // The GPU copy of one Mesh, with the descriptor set that points the vertex shader at it.
@@ -549,14 +529,14 @@ struct Renderer::Impl {
     FACET_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
 
     // The slot's previous frame either copied the image out or (renderOnly) only wrote it.
-    imageBarrier(
+    vk::imageBarrier(
         cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT,
         VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
         VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
         VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-    imageBarrier(
+    vk::imageBarrier(
         cmd, target.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
@@ -623,11 +603,11 @@ struct Renderer::Impl {
 
     const bool hooked = hooks != nullptr && hooks->afterRendering;
     if (readback || hooked) {
-      imageBarrier(cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                   VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+      vk::imageBarrier(cmd, target.color.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                       VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     }
     if (hooked) hooks->afterRendering(cmd, target.color.get(), extent);
     if (readback) {

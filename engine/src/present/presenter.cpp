@@ -7,6 +7,7 @@
 
 #include "facet/errors.hpp"
 #include "renderer_internal.hpp"
+#include "vk/barrier.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 #include "vk/handle.hpp"
@@ -74,26 +75,6 @@ const char* vulkanPresentModeName(VkPresentModeKHR mode) {
     default:
       return "other";
   }
-}
-
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 srcStage,
-                  VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
-                  VkAccessFlags2 dstAccess, VkImageLayout from, VkImageLayout to) {
-  VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = srcStage;
-  barrier.srcAccessMask = srcAccess;
-  barrier.dstStageMask = dstStage;
-  barrier.dstAccessMask = dstAccess;
-  barrier.oldLayout = from;
-  barrier.newLayout = to;
-  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.image = image;
-  barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.imageMemoryBarrierCount = 1;
-  dependency.pImageMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dependency);
 }
 
 void copyToHost(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer) {
@@ -287,8 +268,9 @@ struct Presenter::Impl {
                   bool capture) {
     constexpr VkPipelineStageFlags2 transfer = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
     // The acquire semaphore is waited for at the transfer stages: this barrier chains to it.
-    imageBarrier(cmd, target, transfer, VK_ACCESS_2_NONE, transfer, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                 VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    vk::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, transfer, VK_ACCESS_2_NONE, transfer,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
     if (format.format == kRenderedFormat) {
       VkImageCopy region{};
       region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
@@ -308,19 +290,19 @@ struct Presenter::Impl {
                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
     }
     if (capture && readableImages) {
-      imageBarrier(cmd, target, transfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, transfer,
-                   VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+      vk::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, transfer,
+                       VK_ACCESS_2_TRANSFER_WRITE_BIT, transfer, VK_ACCESS_2_TRANSFER_READ_BIT,
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
       copyToHost(cmd, target, size, captureBuffer.get());
-      imageBarrier(cmd, target, transfer, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_NONE,
-                   VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                   VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+      vk::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, transfer, VK_ACCESS_2_NONE,
+                       VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
       return;
     }
     // Presentation waits on the semaphore signalled after this; no access needs to follow.
-    imageBarrier(cmd, target, transfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE,
-                 VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                 VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    vk::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, transfer,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
     if (capture) copyToHost(cmd, color, size, captureBuffer.get());
   }
 
