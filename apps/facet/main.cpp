@@ -11,6 +11,7 @@
 #include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
+#include "facet/image.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene_loader.hpp"
 
@@ -184,6 +185,7 @@ int run(int argc, char** argv) {
     std::fputs(facet::defaultSceneJson().c_str(), stdout);
     return kExitOk;
   }
+  facet::preloadImageIo();  // loads while the scene loads and the device starts
   facet::Scene scene;
   if (options.scene && facet::isGltfPath(*options.scene)) {
     facet::GltfModel model = facet::loadGltf(*options.scene, options.gltf);

@@ -17,6 +17,7 @@
 #include "batch/run.hpp"
 #include "batch/shard.hpp"
 #include "facet/errors.hpp"
+#include "facet/image.hpp"
 
 namespace {
 
@@ -192,6 +193,9 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
       std::printf("%zu\t%s\n", job->index, job->output.string().c_str());
     return kExitOk;
   }
+  // Loads the image module while the device starts (the output check reads images, the writers
+  // write them).
+  facet::preloadImageIo();
 
   const std::string cache = chooseShaderCache(options);
   if (!cache.empty()) {

@@ -1,19 +1,23 @@
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <initializer_list>
+#include <mutex>
+#include <stdexcept>
 #include <string>
 #include <system_error>
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <thread>
+#include <vector>
 
 #include "facet/errors.hpp"
 #include "facet/image.hpp"
+#include "image_io_module.hpp"
 
 namespace facet {
 
@@ -48,6 +52,105 @@ const char* toString(PngFilter filter) {
 }
 
 namespace {
+
+// ---- The image module (libfacet_image_io.so), loaded once, on first use or by preloadImageIo().
+
+constexpr const char* kModuleName = "libfacet_image_io.so";
+
+std::vector<std::filesystem::path> moduleCandidates() {
+  if (const char* chosen = std::getenv("FACET_IMAGE_MODULE"); chosen && *chosen) return {chosen};
+  std::vector<std::filesystem::path> paths;
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    paths.push_back(exe.parent_path() / kModuleName);
+    paths.push_back(exe.parent_path().parent_path() / "lib" / "facet" / kModuleName);
+  }
+#ifdef FACET_IMAGE_MODULE_BUILD_PATH
+  paths.emplace_back(FACET_IMAGE_MODULE_BUILD_PATH);
+#endif
+  return paths;
+}
+
+struct Module {
+  const image_module::Table* table = nullptr;
+  std::string why;  // when table is null: what was tried and why each failed
+};
+
+Module loadModule() {
+  std::string tried;
+  for (const std::filesystem::path& path : moduleCandidates()) {
+    if (!tried.empty()) tried += "; ";
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) {
+      tried += path.string() + " (no such file)";
+      continue;
+    }
+    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      const char* why = ::dlerror();
+      tried += path.string() + " (" + (why ? why : "dlopen failed") + ")";
+      continue;
+    }
+    void* symbol = ::dlsym(handle, FACET_IMAGE_MODULE_ENTRY);
+    FacetImageModuleEntry entry = nullptr;
+    static_assert(sizeof entry == sizeof symbol);
+    std::memcpy(&entry, &symbol, sizeof entry);
+    const image_module::Table* table = entry ? entry() : nullptr;
+    if (table == nullptr || table->version != image_module::kVersion) {
+      tried += path.string() + " (not a Facet image module of version " +
+               std::to_string(image_module::kVersion) + ")";
+      ::dlclose(handle);
+      continue;
+    }
+    return {table, ""};  // never closed: it stays for the life of the process
+  }
+  return {nullptr, tried};
+}
+
+class ModuleLoader {
+ public:
+  ~ModuleLoader() {
+    std::lock_guard lock(mutex_);
+    if (thread_.joinable()) thread_.join();
+  }
+
+  void startInBackground() {
+    std::lock_guard lock(mutex_);
+    if (started_) return;
+    started_ = true;
+    thread_ = std::thread([this] { module(); });
+  }
+
+  // Blocks until the module is loaded (here or by the background thread).
+  const Module& module() {
+    std::call_once(once_, [this] { module_ = loadModule(); });
+    return module_;
+  }
+
+ private:
+  std::mutex mutex_;
+  bool started_ = false;
+  std::thread thread_;
+  std::once_flag once_;
+  Module module_;
+};
+
+ModuleLoader& loader() {
+  static ModuleLoader instance;
+  return instance;
+}
+
+const image_module::Table& imageModule() {
+  const Module& m = loader().module();
+  if (m.table == nullptr)
+    throw std::runtime_error(std::string("cannot load Facet's image module ") + kModuleName +
+                             ", which reads and writes every image file; it belongs beside the "
+                             "program or in ../lib/facet from it (FACET_IMAGE_MODULE names "
+                             "another); tried: " +
+                             m.why);
+  return *m.table;
+}
 
 // OpenImageIO's "png:filter" takes libpng's PNG_FILTER_* bits; 0 leaves libpng's adaptive choice.
 int pngFilterBits(PngFilter filter) {
@@ -84,6 +187,10 @@ bool hasExtension(const std::filesystem::path& path, std::initializer_list<const
 
 }  // namespace
 
+void preloadImageIo() {
+  loader().startInBackground();
+}
+
 void writeImage(const std::filesystem::path& path, const Image& image) {
   writeImage(path, image, ImageWriteOptions{});
 }
@@ -101,34 +208,34 @@ void writeImage(const std::filesystem::path& path, const Image& image,
   if (given != values)
     throw InputError(where, "image", std::to_string(given) + " values",
                      "expected width * height * 4 = " + std::to_string(values));
-  auto out = OIIO::ImageOutput::create(where);
-  if (!out)
-    throw InputError(where, "output path", where,
-                     "no image writer for this extension (" + OIIO::geterror() + ")");
+  const image_module::Table& module = imageModule();
   const bool isFloat = image.format == OutputFormat::Rgba32F;
-  const bool rgb = !isFloat && options.dropOpaqueAlpha &&
-                   hasExtension(path, {".png", ".tif", ".tiff"}) && opaque(image);
-  OIIO::ImageSpec spec(image.width, image.height, rgb ? 3 : 4,
-                       isFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-  if (image.format == OutputFormat::Rgba8Srgb) spec.attribute("oiio:ColorSpace", "sRGB");
-  spec.attribute("png:compressionLevel", options.pngCompressionLevel);
-  if (options.pngFilter != PngFilter::Adaptive)
-    spec.attribute("png:filter", pngFilterBits(options.pngFilter));
-  if (hasExtension(path, {".jpg", ".jpeg"}))
-    spec.attribute("Compression", "jpeg:" + std::to_string(options.jpegQuality));
+  image_module::EncodeRequest request;
+  request.path = where.c_str();
+  request.width = image.width;
+  request.height = image.height;
+  request.format = image.format;
+  request.pixels = isFloat ? static_cast<const void*>(image.floats.data())
+                           : static_cast<const void*>(image.bytes.data());
+  request.rgb = !isFloat && options.dropOpaqueAlpha &&
+                hasExtension(path, {".png", ".tif", ".tiff"}) && opaque(image);
+  request.pngCompressionLevel = options.pngCompressionLevel;
+  request.pngFilterBits = pngFilterBits(options.pngFilter);
+  if (hasExtension(path, {".jpg", ".jpeg"})) request.jpegQuality = options.jpegQuality;
 
   // Encoded in memory first: OpenImageIO's writers do not all report a short write (a full
   // disk), so the bytes are written here, where every write() is checked.
   std::vector<unsigned char> encoded;
-  OIIO::Filesystem::IOVecOutput memory(encoded);
-  if (!out->supports("ioproxy") || !out->set_ioproxy(&memory) || !out->open(where, spec))
-    throw InputError(where, "output path", where, "cannot encode: " + out->geterror());
-  // Four values per pixel in memory whatever is stored: the stride skips alpha for RGB.
-  const bool ok = isFloat ? out->write_image(OIIO::TypeDesc::FLOAT, image.floats.data())
-                          : out->write_image(OIIO::TypeDesc::UINT8, image.bytes.data(),
-                                             4 * sizeof(std::uint8_t));
-  if (!out->close() || !ok)
-    throw InputError(where, "output path", where, "cannot encode: " + out->geterror());
+  std::string error;
+  switch (module.encode(request, encoded, error)) {
+    case image_module::Status::Ok:
+      break;
+    case image_module::Status::NoWriter:
+      throw InputError(where, "output path", where,
+                       "no image writer for this extension (" + error + ")");
+    default:
+      throw InputError(where, "output path", where, "cannot encode: " + error);
+  }
 
   const std::filesystem::path temp =
       path.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path.filename().string());
@@ -167,27 +274,17 @@ void writeImage(const std::filesystem::path& path, const Image& image,
 
 Image readImage(const std::filesystem::path& path) {
   const std::string where = path.string();
-  auto in = OIIO::ImageInput::open(where);
-  if (!in) throw InputError(where, "image", where, "cannot read: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
+  const image_module::Table& module = imageModule();
   Image image;
-  image.width = spec.width;
-  image.height = spec.height;
-  const std::size_t values = static_cast<std::size_t>(spec.width) * spec.height * 4;
-  bool ok = false;
-  if (spec.format == OIIO::TypeDesc::FLOAT || spec.format == OIIO::TypeDesc::HALF) {
-    image.format = OutputFormat::Rgba32F;
-    image.floats.assign(values, 1.0f);
-    ok = in->read_image(0, 0, 0, std::min(spec.nchannels, 4), OIIO::TypeDesc::FLOAT,
-                        image.floats.data(), 4 * sizeof(float));
-  } else {
-    image.format = OutputFormat::Rgba8;
-    image.bytes.assign(values, 255);
-    ok = in->read_image(0, 0, 0, std::min(spec.nchannels, 4), OIIO::TypeDesc::UINT8,
-                        image.bytes.data(), 4);
+  std::string error;
+  switch (module.decode(where.c_str(), image, error)) {
+    case image_module::Status::Ok:
+      break;
+    case image_module::Status::CannotRead:
+      throw InputError(where, "image", where, "cannot read: " + error);
+    default:
+      throw InputError(where, "image", where, "decode failed: " + error);
   }
-  if (!ok) throw InputError(where, "image", where, "decode failed: " + in->geterror());
-  in->close();
   return image;
 }
 

@@ -43,6 +43,15 @@ struct ImageWriteOptions {
   bool dropOpaqueAlpha = false;
 };
 
+// Encoding and decoding go through OpenImageIO in Facet's image module, libfacet_image_io.so,
+// loaded on first use from beside the program, from ../lib/facet next to it, from the build tree,
+// or from the file $FACET_IMAGE_MODULE names (docs/ARCHITECTURE.md, "Image module"). Programs
+// that will read or write images call preloadImageIo() early: it loads the module on a
+// background thread (once; later calls do nothing), so the loading overlaps device start-up.
+// A module that cannot be loaded makes writeImage and readImage throw std::runtime_error
+// naming every place tried.
+void preloadImageIo();
+
 // Writes through OpenImageIO; the format follows the extension (.png, .exr, .jpg, .tif, ...).
 // Writes to a temporary file beside `path` (".tmp-<pid>-<file name>") and renames it into
 // place, so a failed or killed write never leaves a partial image under `path`. Throws
