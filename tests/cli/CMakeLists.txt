@@ -48,3 +48,21 @@ if(TARGET facet_study)
   add_test(NAME study.QuickSweepRuns
            COMMAND facet_study --quick --frames 2 --out ${CMAKE_CURRENT_BINARY_DIR}/study-quick)
 endif()
+
+# The image module (docs/ARCHITECTURE.md, "Image module"): a missing one is a clear error, and
+# the programs load OpenImageIO only through it, never at start-up.
+facet_cli_test(MissingImageModuleIsAClearError 1
+               "cannot load Facet's image module .*tried: /nonexistent/libfacet_image_io\\.so \\(no such file\\)"
+               -s 16x16 -o ${CMAKE_CURRENT_BINARY_DIR}/never-written.png)
+set_tests_properties(cli.MissingImageModuleIsAClearError PROPERTIES
+                     ENVIRONMENT FACET_IMAGE_MODULE=/nonexistent/libfacet_image_io.so)
+set(facet_programs $<TARGET_FILE:facet>)
+foreach(program facet_batch facet_view)
+  if(TARGET ${program})
+    list(APPEND facet_programs $<TARGET_FILE:${program}>)
+  endif()
+endforeach()
+add_test(NAME cli.ProgramsDoNotLinkOpenImageIO COMMAND ldd ${facet_programs})
+set_tests_properties(cli.ProgramsDoNotLinkOpenImageIO PROPERTIES
+                     FAIL_REGULAR_EXPRESSION "OpenImageIO|not found"
+                     PASS_REGULAR_EXPRESSION "libvulkan")
