@@ -7,13 +7,15 @@ add_library(facet_tinygltf STATIC src/gltf/tinygltf_implementation.cpp)
 target_link_libraries(facet_tinygltf PRIVATE nlohmann_json::nlohmann_json facet_sanitizers)
 set_target_properties(facet_tinygltf PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+find_package(PNG REQUIRED)
 add_library(facet_engine STATIC ${FACET_ENGINE_SOURCES})
 add_library(facet::engine ALIAS facet_engine)
 target_include_directories(facet_engine PUBLIC include PRIVATE src)
 target_link_libraries(facet_engine
   PUBLIC glm::glm
   PRIVATE facet_warnings facet_shaders Vulkan::Vulkan
-          nlohmann_json::nlohmann_json Threads::Threads facet_tinygltf ${CMAKE_DL_LIBS})
+          nlohmann_json::nlohmann_json Threads::Threads facet_tinygltf PNG::PNG
+          ${CMAKE_DL_LIBS})
 
 # OpenImageIO only in the image module, loaded at run time (src/image_io.cpp), so that programs
 # do not load its ~250 shared libraries before main(). Same sanitizer flags as the engine.

@@ -185,7 +185,6 @@ int run(int argc, char** argv) {
     std::fputs(facet::defaultSceneJson().c_str(), stdout);
     return kExitOk;
   }
-  facet::preloadImageIo();  // loads while the scene loads and the device starts
   facet::Scene scene;
   if (options.scene && facet::isGltfPath(*options.scene)) {
     facet::GltfModel model = facet::loadGltf(*options.scene, options.gltf);
@@ -225,6 +224,8 @@ int run(int argc, char** argv) {
       options.scene ? std::filesystem::path(*options.scene).stem().string() : "facet-default";
   std::filesystem::path output = options.output.value_or(
       stem + (settings.format == facet::OutputFormat::Rgba32F ? ".exr" : ".png"));
+  // EXR, JPEG, TIFF: the image module loads while the device starts (PNG needs none).
+  if (facet::writeNeedsImageModule(output, settings.format)) facet::preloadImageIo();
 
   facet::RendererOptions rendererOptions;
   rendererOptions.device = options.device;

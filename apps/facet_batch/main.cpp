@@ -193,9 +193,12 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
       std::printf("%zu\t%s\n", job->index, job->output.string().c_str());
     return kExitOk;
   }
-  // Loads the image module while the device starts (the output check reads images, the writers
-  // write them).
-  facet::preloadImageIo();
+  // Outputs other than PNG need the image module: it loads while the device starts.
+  for (const facet::batch::Job* job : mine)
+    if (facet::writeNeedsImageModule(job->output, job->settings.format)) {
+      facet::preloadImageIo();
+      break;
+    }
 
   const std::string cache = chooseShaderCache(options);
   if (!cache.empty()) {

@@ -16,7 +16,6 @@
 #include "controls.hpp"
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
-#include "facet/image.hpp"
 #include "facet/presenter.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene_loader.hpp"
@@ -407,7 +406,6 @@ void writeScreenshot(const Viewer& viewer, const std::string& name, const facet:
 
 int run(int argc, char** argv) {
   const Options options = parse(argc, argv);
-  facet::preloadImageIo();  // for screenshots; loads while the window and device start
   // Bad input is reported before anything opens a window.
   facet::Scene scene;
   if (options.scene && facet::isGltfPath(*options.scene)) {

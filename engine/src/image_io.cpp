@@ -18,6 +18,7 @@
 #include "facet/errors.hpp"
 #include "facet/image.hpp"
 #include "image_io_module.hpp"
+#include "png_io.hpp"
 
 namespace facet {
 
@@ -191,6 +192,10 @@ void preloadImageIo() {
   loader().startInBackground();
 }
 
+bool writeNeedsImageModule(const std::filesystem::path& path, OutputFormat format) {
+  return format == OutputFormat::Rgba32F || !hasExtension(path, {".png"});
+}
+
 void writeImage(const std::filesystem::path& path, const Image& image) {
   writeImage(path, image, ImageWriteOptions{});
 }
@@ -208,33 +213,43 @@ void writeImage(const std::filesystem::path& path, const Image& image,
   if (given != values)
     throw InputError(where, "image", std::to_string(given) + " values",
                      "expected width * height * 4 = " + std::to_string(values));
-  const image_module::Table& module = imageModule();
   const bool isFloat = image.format == OutputFormat::Rgba32F;
-  image_module::EncodeRequest request;
-  request.path = where.c_str();
-  request.width = image.width;
-  request.height = image.height;
-  request.format = image.format;
-  request.pixels = isFloat ? static_cast<const void*>(image.floats.data())
-                           : static_cast<const void*>(image.bytes.data());
-  request.rgb = !isFloat && options.dropOpaqueAlpha &&
-                hasExtension(path, {".png", ".tif", ".tiff"}) && opaque(image);
-  request.pngCompressionLevel = options.pngCompressionLevel;
-  request.pngFilterBits = pngFilterBits(options.pngFilter);
-  if (hasExtension(path, {".jpg", ".jpeg"})) request.jpegQuality = options.jpegQuality;
-
+  const bool rgb = !isFloat && options.dropOpaqueAlpha &&
+                   hasExtension(path, {".png", ".tif", ".tiff"}) && opaque(image);
   // Encoded in memory first: OpenImageIO's writers do not all report a short write (a full
   // disk), so the bytes are written here, where every write() is checked.
   std::vector<unsigned char> encoded;
   std::string error;
-  switch (module.encode(request, encoded, error)) {
-    case image_module::Status::Ok:
-      break;
-    case image_module::Status::NoWriter:
-      throw InputError(where, "output path", where,
-                       "no image writer for this extension (" + error + ")");
-    default:
+  if (!writeNeedsImageModule(path, image.format)) {
+    png::EncodeOptions png;
+    png.rgb = rgb;
+    png.srgb = image.format == OutputFormat::Rgba8Srgb;
+    png.compressionLevel = options.pngCompressionLevel;
+    png.filterBits = pngFilterBits(options.pngFilter);
+    if (!png::encode(image, png, encoded, error))
       throw InputError(where, "output path", where, "cannot encode: " + error);
+  } else {
+    const image_module::Table& module = imageModule();
+    image_module::EncodeRequest request;
+    request.path = where.c_str();
+    request.width = image.width;
+    request.height = image.height;
+    request.format = image.format;
+    request.pixels = isFloat ? static_cast<const void*>(image.floats.data())
+                             : static_cast<const void*>(image.bytes.data());
+    request.rgb = rgb;
+    request.pngCompressionLevel = options.pngCompressionLevel;
+    request.pngFilterBits = pngFilterBits(options.pngFilter);
+    if (hasExtension(path, {".jpg", ".jpeg"})) request.jpegQuality = options.jpegQuality;
+    switch (module.encode(request, encoded, error)) {
+      case image_module::Status::Ok:
+        break;
+      case image_module::Status::NoWriter:
+        throw InputError(where, "output path", where,
+                         "no image writer for this extension (" + error + ")");
+      default:
+        throw InputError(where, "output path", where, "cannot encode: " + error);
+    }
   }
 
   const std::filesystem::path temp =
@@ -274,9 +289,21 @@ void writeImage(const std::filesystem::path& path, const Image& image,
 
 Image readImage(const std::filesystem::path& path) {
   const std::string where = path.string();
-  const image_module::Table& module = imageModule();
   Image image;
   std::string error;
+  switch (png::decode(path, image, error)) {
+    case png::DecodeResult::Decoded:
+      return image;
+    case png::DecodeResult::CannotOpen:
+      throw InputError(where, "image", where, "cannot read: " + error);
+    case png::DecodeResult::Failed:
+      throw InputError(where, "image", where, "decode failed: " + error);
+    case png::DecodeResult::NotHandled:
+      break;
+  }
+  image = Image{};
+  error.clear();
+  const image_module::Table& module = imageModule();
   switch (module.decode(where.c_str(), image, error)) {
     case image_module::Status::Ok:
       break;

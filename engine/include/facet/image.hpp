@@ -33,7 +33,7 @@ struct Image {
 enum class PngFilter { Adaptive, None, Sub, Up, Average, Paeth };
 const char* toString(PngFilter filter);
 
-// How writeImage encodes. The defaults are OpenImageIO's own.
+// How writeImage encodes. The defaults are OpenImageIO's own (and libpng's).
 struct ImageWriteOptions {
   int pngCompressionLevel = 6;  // zlib level, 0 (none) .. 9 (smallest)
   PngFilter pngFilter = PngFilter::Adaptive;
@@ -43,16 +43,18 @@ struct ImageWriteOptions {
   bool dropOpaqueAlpha = false;
 };
 
-// Encoding and decoding go through OpenImageIO in Facet's image module, libfacet_image_io.so,
+// 8-bit PNG is written and read by libpng in the engine. Every other format (and PNGs other
+// than 8-bit RGB / RGBA) goes through OpenImageIO in Facet's image module, libfacet_image_io.so,
 // loaded on first use from beside the program, from ../lib/facet next to it, from the build tree,
 // or from the file $FACET_IMAGE_MODULE names (docs/ARCHITECTURE.md, "Image module"). Programs
-// that will read or write images call preloadImageIo() early: it loads the module on a
-// background thread (once; later calls do nothing), so the loading overlaps device start-up.
-// A module that cannot be loaded makes writeImage and readImage throw std::runtime_error
-// naming every place tried.
+// that will need it call preloadImageIo() early: it loads the module on a background thread
+// (once; later calls do nothing), so the loading overlaps device start-up. A module that cannot
+// be loaded makes writeImage and readImage throw std::runtime_error naming every place tried.
 void preloadImageIo();
+// Whether writeImage needs the module for this path and format (all but 8-bit .png).
+bool writeNeedsImageModule(const std::filesystem::path& path, OutputFormat format);
 
-// Writes through OpenImageIO; the format follows the extension (.png, .exr, .jpg, .tif, ...).
+// The format follows the extension (.png, .exr, .jpg, .tif, ...).
 // Writes to a temporary file beside `path` (".tmp-<pid>-<file name>") and renames it into
 // place, so a failed or killed write never leaves a partial image under `path`. Throws
 // InputError on an unwritable path or a failed write (a full disk), removing the temporary.
