@@ -47,7 +47,7 @@ bool writeRows(png_structp png, png_infop info, const Image& image, const Encode
                static_cast<png_uint_32>(image.height), 8,
                options.rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  if (options.srgb) png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  if (options.srgb) png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_ABSOLUTE);
   png_set_compression_level(png, options.compressionLevel);
   if (options.filterBits != 0) png_set_filter(png, PNG_FILTER_TYPE_BASE, options.filterBits);
   png_write_info(png, info);

@@ -13,7 +13,7 @@ namespace facet::png {
 
 struct EncodeOptions {
   bool rgb = false;   // store RGB (alpha dropped) instead of RGBA
-  bool srgb = false;  // write an sRGB chunk (for OutputFormat::Rgba8Srgb)
+  bool srgb = false;  // write sRGB (intent absolute, as OpenImageIO), gAMA and cHRM chunks
   int compressionLevel = 6;
   int filterBits = 0;  // libpng's PNG_FILTER_* bits; 0: libpng's adaptive choice
 };

@@ -49,11 +49,11 @@ if(TARGET facet_study)
            COMMAND facet_study --quick --frames 2 --out ${CMAKE_CURRENT_BINARY_DIR}/study-quick)
 endif()
 
-# The image module (docs/ARCHITECTURE.md, "Image module"): a missing one is a clear error, and
-# the programs load OpenImageIO only through it, never at start-up.
+# The image module (docs/ARCHITECTURE.md, "Image module"; all formats but 8-bit PNG): a missing
+# one is a clear error, and the programs load OpenImageIO only through it, never at start-up.
 facet_cli_test(MissingImageModuleIsAClearError 1
                "cannot load Facet's image module .*tried: /nonexistent/libfacet_image_io\\.so \\(no such file\\)"
-               -s 16x16 -o ${CMAKE_CURRENT_BINARY_DIR}/never-written.png)
+               -s 16x16 -o ${CMAKE_CURRENT_BINARY_DIR}/never-written.jpg)
 set_tests_properties(cli.MissingImageModuleIsAClearError PROPERTIES
                      ENVIRONMENT FACET_IMAGE_MODULE=/nonexistent/libfacet_image_io.so)
 set(facet_programs $<TARGET_FILE:facet>)
