@@ -11,6 +11,7 @@ packages=(
   libglm-dev nlohmann-json3-dev                 # maths, scene files
   libglfw3-dev libtinygltf-dev                  # windowed demo, glTF
   libopenimageio-dev                            # image output
+  libpng-dev                                    # PNG output without OpenImageIO
   libgtest-dev                                  # test suite
   clang libclang-rt-14-dev                      # loader fuzzing (scripts/fuzz.sh): libFuzzer
   xvfb xauth                                    # window tests on a machine without a display
