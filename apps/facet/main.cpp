@@ -12,6 +12,7 @@
 #include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
+#include "facet/image.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene_loader.hpp"
 
@@ -208,6 +209,8 @@ int run(int argc, char** argv) {
       options.scene ? std::filesystem::path(*options.scene).stem().string() : "facet-default";
   std::filesystem::path output = options.output.value_or(
       stem + (settings.format == facet::OutputFormat::Rgba32F ? ".exr" : ".png"));
+  // EXR, JPEG, TIFF: the image module loads while the device starts (PNG needs none).
+  if (facet::writeNeedsImageModule(output, settings.format)) facet::preloadImageIo();
 
   facet::RendererOptions rendererOptions;
   rendererOptions.device = options.device;

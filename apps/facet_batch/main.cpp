@@ -18,6 +18,7 @@
 #include "batch/shard.hpp"
 #include "command_line.hpp"
 #include "facet/errors.hpp"
+#include "facet/image.hpp"
 
 namespace {
 
@@ -177,6 +178,12 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
       std::printf("%zu\t%s\n", job->index, job->output.string().c_str());
     return kExitOk;
   }
+  // Outputs other than PNG need the image module: it loads while the device starts.
+  for (const facet::batch::Job* job : mine)
+    if (facet::writeNeedsImageModule(job->output, job->settings.format)) {
+      facet::preloadImageIo();
+      break;
+    }
 
   const std::string cache = chooseShaderCache(options);
   if (!cache.empty()) {
