@@ -172,7 +172,7 @@ for ax, m in zip(axes, METHODS):
     for kind, colour in KINDS.items():
         sel = [r for r in fitset if r["method"] == m and r["scene"] == kind]
         ax.scatter([max(num(r, "z"), 1e-6) for r in sel], [max(num(r, "p99"), FLOOR) for r in sel], s=4, alpha=0.3, color=colour)
-        held = [r for r in points if r["set"] == "heldout" and r["method"] == m and r["scene"] == kind]
+        held = [r for r in points if r["set"] in ("heldout", "heldout-auto") and r["method"] == m and r["scene"] == kind]
         ax.scatter([max(num(r, "z"), 1e-6) for r in held], [max(num(r, "p99"), FLOOR) for r in held], s=10, marker="x", color=colour, alpha=0.7)
         if kind in t["tables"]:
             table = t["tables"][kind]
@@ -243,7 +243,9 @@ lines += ["", "## The automatic choice on held-out scenes", "",
           f"- cases (held-out scene x E in 2..16 where some swept configuration meets E): {a['cases']} ({a['infeasible']} more where none does)",
           f"- within E: {a['within_tolerance']} ({100*a['within_tolerance']/max(a['cases'],1):.1f}%)",
           f"- time within 15% of the cheapest swept configuration within E: {a['within_15_percent']} "
-          f"({100*a['within_15_percent']/max(a['cases'],1):.1f}%); median ratio {a['median_time_ratio']:.2f}, worst {a['max_time_ratio']:.2f}", ""]
+          f"({100*a['within_15_percent']/max(a['cases'],1):.1f}%); median ratio {a['median_time_ratio']:.2f}, "
+          f"total {a['total_time_ratio']:.2f}, worst {a['max_time_ratio']:.2f}",
+          f"- held-out scenes: {a['heldout_scenes']} (seed {a['heldout_seed']}); choices between the swept rungs (rendered and timed apart): {a['off_grid']}", ""]
 with open(os.path.join(out, "TABLES.md"), "w") as f:
     f.write("\n".join(lines) + "\n")
 print(f"study_charts: wrote charts and TABLES.md in {out}")

@@ -5,6 +5,7 @@
 // and its proof on held-out scenes. Writes CSV and JSON of every point into --out.
 //
 // usage: facet_study --out DIR [--model-source FILE] [--peer FILE] [--quick] [--frames N]
+//                    [--heldout-seed N]
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -16,6 +17,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -304,29 +306,33 @@ void writeTable(const fs::path& dir, const std::string& name, const std::vector<
     csv << kCsvHeader << '\n';
     for (const Point& p : points) csv << csvRow(p) << '\n';
   }
-  // JSON: the same fields, one object per point.
-  std::vector<std::string> keys;
-  std::stringstream header(kCsvHeader);
-  for (std::string key; std::getline(header, key, ',');) keys.push_back(key);
+  // JSON: the same fields, compact: the column names once, then one array per point.
   std::ofstream json(dir / (name + ".json"));
-  json << "[\n";
+  json << "{\"columns\": [";
+  {
+    std::stringstream header(kCsvHeader);
+    std::size_t k = 0;
+    for (std::string key; std::getline(header, key, ','); ++k)
+      json << (k ? "," : "") << '"' << key << '"';
+  }
+  json << "],\n\"rows\": [\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::stringstream row(csvRow(points[i]));
-    json << "  {";
+    json << '[';
     std::size_t k = 0;
     for (std::string value; std::getline(row, value, ','); ++k) {
       const bool number =
           !value.empty() && value.find_first_not_of("0123456789.-+eE") == std::string::npos;
-      json << (k ? ", " : "") << '"' << keys[k] << "\": ";
+      json << (k ? "," : "");
       if (number) {
         json << value;
       } else {
         json << '"' << value << '"';
       }
     }
-    json << (i + 1 < points.size() ? "},\n" : "}\n");
+    json << (i + 1 < points.size() ? "],\n" : "]\n");
   }
-  json << "]\n";
+  json << "]}\n";
 }
 
 // Writes the w x h crop of `image` centred at (cx, cy), clipped to the image.
@@ -522,6 +528,7 @@ int run(int argc, char** argv) {
   std::optional<fs::path> modelSource, peerFile;
   bool quick = false;
   int frames = 7;
+  std::uint32_t heldoutSeed = 20261214;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string {
@@ -547,10 +554,22 @@ int run(int argc, char** argv) {
       }
       if (used != text.size() || frames < 1 || frames > 1000)
         throw facet::InputError("<command line>", arg, text, "expected an integer in [1, 1000]");
+    } else if (arg == "--heldout-seed") {
+      const std::string text = next();
+      std::size_t used = 0;
+      unsigned long value = 0;
+      try {
+        value = std::stoul(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || value > 0xffffffffUL)
+        throw facet::InputError("<command line>", arg, text, "expected an integer in [0, 2^32)");
+      heldoutSeed = static_cast<std::uint32_t>(value);
     } else if (arg == "-h" || arg == "--help") {
       std::puts(
           "usage: facet_study --out DIR [--model-source FILE.inc] [--peer FILE.jsonl] [--quick]"
-          " [--frames N]");
+          " [--frames N] [--heldout-seed N]");
       return 0;
     } else {
       throw facet::InputError("<command line>", arg, arg, "unknown option");
@@ -707,51 +726,118 @@ int run(int argc, char** argv) {
   std::vector<Point> fitPoints = train;
   fitPoints.insert(fitPoints.end(), sizes.begin(), sizes.end());
   // The least conservative bin quantile whose choices, on the training scenes themselves, keep
-  // E in at least 97% of the cases (a margin over the 95% asked of held-out scenes).
+  // E in at least 97% of the cases (a margin over the 95% asked of held-out scenes). The choice is
+  // made exactly as `--method auto` makes it (every candidate tessellation, not only the swept
+  // rungs), and what it chooses is rendered and measured (untimed; cached per configuration).
   const double tolerances[] = {2, 3, 4, 6, 8, 12, 16};
-  const auto inSample = [&](const facet::AutoModel& m) {
-    std::map<std::string, std::vector<const Point*>> byCase;
+  struct TrainCase {
+    Case c;
+    std::vector<facet::AutoCandidate> candidates;
+    std::vector<double> feasible;        // the tolerances some swept configuration meets
+    std::vector<const Point*> cheapest;  // for each, the cheapest swept configuration meeting it
+  };
+  std::vector<TrainCase> trainCases;
+  {
+    std::map<std::string, TrainCase> byKey;
     for (const Point& p : train) {
-      byCase[p.c.scene + "|" + toString(p.c.light) + "|" + std::to_string(p.c.shininess)].push_back(
-          &p);
-    }
-    int n = 0, ok = 0;
-    for (const auto& [key, group] : byCase) {
+      const std::string key =
+          p.c.scene + "|" + toString(p.c.light) + "|" + std::to_string(p.c.shininess);
+      TrainCase& t = byKey[key];
+      if (t.candidates.empty()) {
+        t.c = p.c;
+        const facet::Scene scene =
+            buildScene(p.c, baseShape(p.c.scene), study.mesh(ladder(p.c.scene)[0]));
+        t.candidates = facet::autoCandidates(scene, 0, p.c.size, p.c.size);
+        for (auto& candidate : t.candidates) candidate.mesh.reset();  // rebuilt when measured
+      }
       for (double e : tolerances) {
-        const Point* chosen = nullptr;
-        const Point* accurate = nullptr;
-        double chosenMs = 0.0, accurateError = 0.0;
-        bool feasible = false;
-        for (const Point* p : group) {
-          feasible |= p->error.p99 <= e;
-          const double predicted = m.predictError(p->method, p->features);
-          const double ms = m.predictMs(p->method, p->features);
-          if (predicted <= e && (!chosen || ms < chosenMs)) {
-            chosen = p;
-            chosenMs = ms;
-          }
-          if (!accurate || predicted < accurateError) {
-            accurate = p;
-            accurateError = predicted;
-          }
+        if (p.error.p99 > e) continue;
+        const auto at = std::find(t.feasible.begin(), t.feasible.end(), e);
+        if (at == t.feasible.end()) {
+          t.feasible.push_back(e);
+          t.cheapest.push_back(&p);
+        } else {
+          const Point*& best = t.cheapest[static_cast<std::size_t>(at - t.feasible.begin())];
+          if (p.ms < best->ms) best = &p;
         }
-        if (!feasible) continue;
-        ++n;
-        ok += (chosen ? chosen : accurate)->error.p99 <= e;
       }
     }
-    return n ? static_cast<double>(ok) / n : 0.0;
-  };
-  facet::AutoModel model;
-  double quantileUsed = 0.0, inSampleRate = 0.0;
-  for (double q : {0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0}) {
-    model = fitModel(fitPoints, q);
-    quantileUsed = q;
-    inSampleRate = inSample(model);
-    std::fprintf(stderr, "facet_study: bin quantile %.2f: %.1f%% of training cases within E\n", q,
-                 100.0 * inSampleRate);
-    if (inSampleRate >= 0.97) break;
+    for (auto& [key, t] : byKey) trainCases.push_back(std::move(t));
   }
+  std::map<std::string, double> calibrationP99;
+  int calibrationRenders = 0;
+  // Share of training cases whose choice is measured within E, and the mean predicted cost of the
+  // choices over that of the cheapest swept configuration measured within E.
+  struct InSample {
+    double withinE = 0.0, costRatio = 0.0;
+  };
+  const auto inSample = [&](const facet::AutoModel& m) {
+    int n = 0, ok = 0;
+    double costRatio = 0.0;
+    for (std::size_t k = 0; k < trainCases.size(); ++k) {
+      const TrainCase& t = trainCases[k];
+      for (std::size_t f = 0; f < t.feasible.size(); ++f) {
+        const double e = t.feasible[f];
+        const facet::AutoChoice choice = facet::chooseAmong(0, t.candidates, e, m);
+        const std::string key = std::to_string(k) + "|" + facet::toString(choice.method) + "|" +
+                                facet::tessellationText(choice.shape);
+        auto found = calibrationP99.find(key);
+        if (found == calibrationP99.end()) {
+          ++calibrationRenders;
+          found = calibrationP99
+                      .emplace(key,
+                               study.measure("calibration", t.c, choice.shape, choice.method, false)
+                                   .error.p99)
+                      .first;
+        }
+        ++n;
+        ok += found->second <= e;
+        costRatio +=
+            choice.predictedMs / m.predictMs(t.cheapest[f]->method, t.cheapest[f]->features);
+      }
+    }
+    return n ? InSample{static_cast<double>(ok) / n, costRatio / n} : InSample{};
+  };
+  // The bin quantile q and the margin in z: of the pairs whose choices keep E in at least 97% of
+  // the training cases, the one with the least predicted cost (else the most accurate pair).
+  facet::AutoModel model;
+  double quantileUsed = 0.0, marginUsed = 1.0, inSampleRate = 0.0, inSampleCost = 0.0;
+  bool found97 = false;
+  for (double q : {0.5, 0.7, 0.8, 0.9, 1.0}) {
+    facet::AutoModel trial = fitModel(fitPoints, q);
+    for (double margin : {1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0}) {
+      trial.zMargin = margin;
+      const InSample r = inSample(trial);
+      std::fprintf(stderr,
+                   "facet_study: bin quantile %.2f, z margin %.2f: %.1f%% of training cases "
+                   "within E, predicted cost %.2f x the cheapest\n",
+                   q, margin, 100.0 * r.withinE, r.costRatio);
+      const bool good = r.withinE >= 0.97;
+      if ((good && (!found97 || r.costRatio < inSampleCost)) ||
+          (!good && !found97 && r.withinE > inSampleRate)) {
+        model = trial;
+        quantileUsed = q;
+        marginUsed = margin;
+        inSampleRate = r.withinE;
+        inSampleCost = r.costRatio;
+        found97 |= good;
+      }
+      if (good) break;  // a wider margin only costs more
+    }
+  }
+  {
+    char source[200];
+    std::snprintf(source, sizeof source,
+                  "facet_study fit of %zu points, bin quantile %.2f, z margin %.2f",
+                  fitPoints.size(), quantileUsed, marginUsed);
+    model.source = source;
+  }
+  std::fprintf(
+      stderr,
+      "facet_study: chosen bin quantile %.2f, z margin %.2f (%.1f%% within E in training); "
+      "calibration rendered %d choices (%.0f s)\n",
+      quantileUsed, marginUsed, 100.0 * inSampleRate, calibrationRenders,
+      msSince(studyStart) / 1000.0);
   const auto setZ = [&](std::vector<Point>& set) {
     for (Point& p : set) p.z = model.turnIndex(p.method, p.features);
   };
@@ -770,34 +856,40 @@ int run(int argc, char** argv) {
         << facet::toJson(model) << ")json\"\n";
   }
 
-  // 5. Held-out scenes (other placements, sizes, shininess, light directions): the full grid
-  // measured, and the automatic choice for several tolerances checked against it.
+  // 5. Held-out scenes, drawn at random from --heldout-seed (other placements, sizes, shininess,
+  // light directions and distances; never used in the fit): the full grid measured, and the
+  // automatic choice for several tolerances rendered, timed and checked against it.
   std::vector<Point> heldout;
   std::vector<Case> heldoutCases;
+  std::vector<std::vector<std::size_t>> heldoutGrid;  // per case, its points in `heldout`
   {
-    const double shininess[] = {5.0, 25.0, 80.0, 300.0};
-    const int imageSizes[] = {192, 320};
-    const glm::vec3 offsets[] = {
-        {0.3f, -0.2f, 0.0f}, {-0.4f, 0.3f, -0.5f}, {0.0f, 0.0f, 0.4f}, {0.2f, 0.25f, -1.0f}};
-    const double scales[] = {0.8, 1.1, 0.6, 1.0};
-    for (std::size_t k = 0; k < scenes.size(); ++k) {
-      const std::string& scene = scenes[k];
+    std::mt19937 random(heldoutSeed);
+    const auto uniform = [&](double low, double high) {
+      return low + (high - low) * (static_cast<double>(random()) / 4294967296.0);
+    };
+    for (const std::string& scene : scenes) {
       for (int v = 0; v < (quick ? 2 : 4); ++v) {
-        Case c;
-        c.scene = scene;
-        c.light = kPlacements[v];
-        c.lightDirection = glm::dvec3(-0.5 + 0.3 * v, 0.8, 0.9 - 0.15 * v);
-        c.lightDistance = c.light == LightPlacement::PointFar
-                              ? 14.0
-                              : (c.light == LightPlacement::Spot ? 3.5 : 3.2);
-        c.shininess = shininess[(static_cast<std::size_t>(v) + k) % 4];
-        c.size = imageSizes[(static_cast<std::size_t>(v) + k) % 2];
-        c.offset = offsets[v];
-        c.scale = scales[v];
-        heldoutCases.push_back(c);
-        for (const facet::Shape& shape : ladder(scene)) {
-          for (ShadingMethod method : kMethods)
-            heldout.push_back(study.measure("heldout", c, shape, method, true));
+        for (int draw = 0; draw < (quick ? 1 : 2); ++draw) {
+          Case c;
+          c.scene = scene;
+          c.light = kPlacements[v];
+          c.lightDirection = glm::dvec3(uniform(-0.8, 0.8), uniform(0.2, 1.0), uniform(0.3, 1.0));
+          c.lightDistance = c.light == LightPlacement::PointFar    ? uniform(10.0, 30.0)
+                            : c.light == LightPlacement::Spot      ? uniform(2.5, 4.5)
+                            : c.light == LightPlacement::PointNear ? uniform(2.0, 4.5)
+                                                                   : 0.0;
+          c.shininess = std::round(std::exp(uniform(std::log(3.0), std::log(400.0))));
+          c.size = 160 + 32 * static_cast<int>(uniform(0.0, 6.999));
+          c.offset = glm::dvec3(uniform(-0.35, 0.35), uniform(-0.35, 0.35), uniform(-1.0, 0.4));
+          c.scale = uniform(0.6, 1.1);
+          heldoutCases.push_back(c);
+          heldoutGrid.emplace_back();
+          for (const facet::Shape& shape : ladder(scene)) {
+            for (ShadingMethod method : kMethods) {
+              heldoutGrid.back().push_back(heldout.size());
+              heldout.push_back(study.measure("heldout", c, shape, method, true));
+            }
+          }
         }
       }
     }
@@ -805,33 +897,46 @@ int run(int argc, char** argv) {
   std::fprintf(stderr, "facet_study: held-out scenes swept (%.0f s)\n",
                msSince(studyStart) / 1000.0);
 
-  // Auto against the grid: per held-out scene and tolerance E.
-  int cases = 0, infeasible = 0, withinE = 0, withinTime = 0, outsideGrid = 0;
+  // Auto against the grid: per held-out scene and tolerance E. A choice between the swept rungs
+  // is rendered and timed here (set "heldout-auto"); one on a rung is that rung's point.
+  int cases = 0, infeasible = 0, withinE = 0, withinTime = 0, offGrid = 0;
+  double autoTotal = 0.0, cheapestTotal = 0.0;
   std::vector<double> ratios;
+  std::vector<Point> heldoutAuto;
   std::ofstream autoCsv(out / "auto.csv");
   autoCsv << "scene,light,shininess,size,tolerance,auto_method,auto_tessellation,auto_predicted,"
              "auto_p99,auto_ms,cheapest_method,cheapest_tessellation,cheapest_p99,cheapest_ms,"
-             "within_tolerance,time_ratio\n";
-  for (const Case& c : heldoutCases) {
+             "within_tolerance,time_ratio,light_distance,offset_x,offset_y,offset_z,scale,"
+             "auto_on_grid,seed\n";
+  for (std::size_t k = 0; k < heldoutCases.size(); ++k) {
+    const Case& c = heldoutCases[k];
     const facet::Scene scene = buildScene(c, baseShape(c.scene), study.mesh(ladder(c.scene)[0]));
+    std::map<std::string, Point> measuredOffGrid;
     for (double e : tolerances) {
       const facet::AutoChoice choice =
           facet::chooseAutomatically(scene, c.size, c.size, e, model)[0];
+      const std::string chosenText = facet::tessellationText(choice.shape);
       const Point* picked = nullptr;
       const Point* cheapest = nullptr;
-      for (const Point& p : heldout) {
-        const bool same = p.c.scene == c.scene && p.c.offset == c.offset &&
-                          p.c.shininess == c.shininess && p.c.size == c.size;
-        if (!same) continue;
-        if (p.method == choice.method &&
-            facet::tessellationText(p.shape) == facet::tessellationText(choice.shape)) {
+      for (std::size_t index : heldoutGrid[k]) {
+        const Point& p = heldout[index];
+        if (p.method == choice.method && facet::tessellationText(p.shape) == chosenText)
           picked = &p;
-        }
         if (p.error.p99 <= e && (!cheapest || p.ms < cheapest->ms)) cheapest = &p;
       }
-      if (!picked) {  // only with --quick, whose grid is cut short
-        ++outsideGrid;
-        continue;
+      const bool onGrid = picked != nullptr;
+      if (!picked) {
+        const std::string key = std::string(facet::toString(choice.method)) + "|" + chosenText;
+        auto found = measuredOffGrid.find(key);
+        if (found == measuredOffGrid.end()) {
+          found =
+              measuredOffGrid
+                  .emplace(key, study.measure("heldout-auto", c, choice.shape, choice.method, true))
+                  .first;
+          heldoutAuto.push_back(found->second);
+        }
+        picked = &found->second;
+        ++offGrid;
       }
       if (!cheapest) {
         ++infeasible;
@@ -842,26 +947,33 @@ int run(int argc, char** argv) {
         withinE += ok;
         withinTime += ratio <= 1.15;
         ratios.push_back(ratio);
+        autoTotal += picked->ms;
+        cheapestTotal += cheapest->ms;
       }
-      char row[512];
+      char row[768];
       std::snprintf(
-          row, sizeof row, "%s,%s,%g,%d,%g,%s,%s,%.2f,%.2f,%.4f,%s,%s,%.2f,%.4f,%d,%.3f\n",
+          row, sizeof row,
+          "%s,%s,%g,%d,%g,%s,%s,%.2f,%.2f,%.4f,%s,%s,%.2f,%.4f,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
+          "%d,%u\n",
           c.scene.c_str(), toString(c.light), c.shininess, c.size, e,
-          facet::toString(choice.method), facet::tessellationText(choice.shape).c_str(),
-          choice.predictedError, picked->error.p99, picked->ms,
-          cheapest ? facet::toString(cheapest->method) : "",
+          facet::toString(choice.method), chosenText.c_str(), choice.predictedError,
+          picked->error.p99, picked->ms, cheapest ? facet::toString(cheapest->method) : "",
           cheapest ? facet::tessellationText(cheapest->shape).c_str() : "",
           cheapest ? cheapest->error.p99 : 0.0, cheapest ? cheapest->ms : 0.0,
-          cheapest ? int(picked->error.p99 <= e) : -1, cheapest ? picked->ms / cheapest->ms : 0.0);
+          cheapest ? int(picked->error.p99 <= e) : -1, cheapest ? picked->ms / cheapest->ms : 0.0,
+          c.lightDistance, c.offset.x, c.offset.y, c.offset.z, c.scale, onGrid ? 1 : 0,
+          heldoutSeed);
       autoCsv << row;
     }
   }
 
   setZ(heldout);
+  setZ(heldoutAuto);
   setZ(peer);
   std::vector<Point> all = train;
   all.insert(all.end(), sizes.begin(), sizes.end());
   all.insert(all.end(), heldout.begin(), heldout.end());
+  all.insert(all.end(), heldoutAuto.begin(), heldoutAuto.end());
   all.insert(all.end(), peer.begin(), peer.end());
   writeTable(out, "points", all);
   writeTable(out, "map", map);
@@ -872,12 +984,16 @@ int run(int argc, char** argv) {
           << "  \"quick\": " << (quick ? "true" : "false") << ",\n"
           << "  \"points\": " << all.size() + map.size() << ",\n"
           << "  \"ray_cast_s\": " << study.rayCastMs / 1000.0 << ",\n"
-          << "  \"fit\": {\"bin_quantile\": " << quantileUsed
-          << ", \"training_within_tolerance\": " << inSampleRate << "},\n"
+          << "  \"fit\": {\"bin_quantile\": " << quantileUsed << ", \"z_margin\": " << marginUsed
+          << ", \"training_within_tolerance\": " << inSampleRate
+          << ", \"training_predicted_cost_ratio\": " << inSampleCost << "},\n"
           << "  \"study_s\": " << msSince(studyStart) / 1000.0 << ",\n"
           << "  \"auto\": {\"cases\": " << cases << ", \"infeasible\": " << infeasible
-          << ", \"outside_grid\": " << outsideGrid << ", \"within_tolerance\": " << withinE
-          << ", \"within_15_percent\": " << withinTime
+          << ", \"within_tolerance\": " << withinE << ", \"within_15_percent\": " << withinTime
+          << ", \"off_grid\": " << offGrid << ", \"heldout_seed\": " << heldoutSeed
+          << ", \"heldout_scenes\": " << heldoutCases.size()
+          << ", \"calibration_renders\": " << calibrationRenders
+          << ", \"total_time_ratio\": " << (cheapestTotal > 0.0 ? autoTotal / cheapestTotal : 0.0)
           << ", \"median_time_ratio\": " << median(ratios)
           << ", \"max_time_ratio\": " << (ratios.empty() ? 0.0 : ratios.back()) << "},\n"
           << "  \"peer\": [\n  " << peerJson.str() << "\n  ]\n}\n";

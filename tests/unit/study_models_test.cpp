@@ -167,6 +167,55 @@ TEST(AutoMethod, ABadToleranceOrModelIsRejected) {
     EXPECT_EQ(round.methods[m].cost.perPixel, fitted.cost.perPixel);
     EXPECT_EQ(round.methods[m].turnExponent, fitted.turnExponent);
   }
+  EXPECT_EQ(round.zMargin, facet::fittedAutoModel().zMargin);
+  std::string json = facet::toJson(facet::fittedAutoModel());
+  const auto at = json.find("\"z_margin\"");
+  ASSERT_NE(at, std::string::npos);
+  json.replace(at, json.find(',', at) - at, "\"z_margin\": 0.5");
+  EXPECT_THROW(facet::parseAutoModel(json, "m.json"), facet::InputError);
+}
+
+TEST(AutoMethod, CandidatesHoldEverySweptRungAndStepsOfAtMostEightPercent) {
+  facet::Shape sphere;
+  sphere.kind = facet::ShapeKind::Sphere;
+  const auto ladder = facet::tessellationLadder(sphere);
+  const auto candidates = facet::autoTessellationCandidates(sphere);
+  ASSERT_GT(candidates.size(), ladder.size());
+  for (const facet::Shape& rung : ladder) {
+    EXPECT_TRUE(std::any_of(candidates.begin(), candidates.end(), [&](const facet::Shape& s) {
+      return s.segments == rung.segments && s.rings == rung.rings;
+    })) << rung.segments;
+  }
+  EXPECT_EQ(candidates.front().segments, ladder.front().segments);
+  EXPECT_EQ(candidates.back().segments, ladder.back().segments);
+  for (std::size_t i = 1; i < candidates.size(); ++i) {
+    EXPECT_GT(candidates[i].segments, candidates[i - 1].segments);
+    EXPECT_EQ(candidates[i].segments % 2, 0);
+    // Two segments (the even step) or at most 8% more (rounded).
+    EXPECT_LE(candidates[i].segments,
+              std::max(candidates[i - 1].segments + 2,
+                       static_cast<int>(std::lround(candidates[i - 1].segments * 1.09))))
+        << candidates[i].segments;
+  }
+  facet::Shape cube;
+  cube.kind = facet::ShapeKind::Cube;
+  EXPECT_TRUE(facet::autoTessellationCandidates(cube).empty());
+}
+
+TEST(AutoMethod, StoppingEarlyChoosesWhatTheWholeListChooses) {
+  for (float shininess : {5.0f, 60.0f, 400.0f}) {
+    const facet::Scene scene = sphereScene(shininess);
+    const auto all = facet::autoCandidates(scene, 0, 160, 160);
+    for (double tolerance : {2.0, 4.0, 8.0, 16.0}) {
+      const auto early = facet::chooseAutomatically(scene, 160, 160, tolerance);
+      const auto full = facet::chooseAmong(0, all, tolerance, facet::fittedAutoModel());
+      ASSERT_EQ(early.size(), 1u);
+      EXPECT_EQ(early[0].method, full.method) << shininess << " " << tolerance;
+      EXPECT_EQ(facet::tessellationText(early[0].shape), facet::tessellationText(full.shape))
+          << shininess << " " << tolerance;
+      EXPECT_EQ(early[0].predictedMs, full.predictedMs);
+    }
+  }
 }
 
 }  // namespace

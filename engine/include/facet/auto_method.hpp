@@ -47,6 +47,10 @@ AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mes
 // The tessellations the choice considers for a shape, coarse to fine (the grid the study sweeps).
 // Empty for shapes without a tessellation parameter (cube, mesh): only the method is chosen.
 std::vector<Shape> tessellationLadder(const Shape& shape);
+// The tessellations the automatic choice considers, coarse to fine: every swept rung and, between
+// them, steps of at most ~8% in segments (divisions, level), so that the choice is not held to the
+// sweep's 1.5x rungs. Empty where tessellationLadder is.
+std::vector<Shape> autoTessellationCandidates(const Shape& shape);
 // The ladder parameter of a shape as text, e.g. "segments 32", "level 6".
 std::string tessellationText(const Shape& shape);
 
@@ -70,7 +74,10 @@ struct AutoModel {
     std::map<std::string, ErrorTable> tables;
     Cost cost;
   };
-  Method methods[3];   // indexed by ShadingMethod
+  Method methods[3];  // indexed by ShadingMethod
+  // The calibrated margin: errors are looked up at zMargin * z (>= 1), so that a choice between
+  // the swept rungs keeps a margin below E (fitted with the tables; 1 in models without one).
+  double zMargin = 1.0;
   std::string source;  // where the model came from
 
   // z = t^a (1 + s)^b max(r, 1)^c. Phong interpolates the normal and the position, so t is the
@@ -101,7 +108,24 @@ struct AutoChoice {
   double turnIndex = 0.0;       // the model's z for this choice
 };
 
+// One tessellation of an object with its features in the view.
+struct AutoCandidate {
+  Shape shape;
+  std::shared_ptr<const Mesh> mesh;
+  AutoFeatures features;
+};
+// The candidates of one object, coarse to fine (all of autoTessellationCandidates, or the object's
+// own mesh), measured in the view; the highlight is searched on the finest swept rung.
+std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t object, int width,
+                                          int height);
+// The rule itself: the candidate x method with the least predicted ms among those predicted within
+// `tolerance`; if none, the one predicted most accurate.
+AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& candidates,
+                       double tolerance, const AutoModel& model);
+
 // One choice per object with a mesh. Throws InputError for a tolerance that is not positive.
+// The same as chooseAmong over autoCandidates, but stops measuring finer candidates once every
+// method's predicted cost exceeds the best found (the cost grows with triangles).
 std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
                                             double tolerance,
                                             const AutoModel& model = fittedAutoModel());

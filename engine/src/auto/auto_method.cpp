@@ -183,6 +183,56 @@ std::vector<Shape> tessellationLadder(const Shape& shape) {
   return ladder;
 }
 
+std::vector<Shape> autoTessellationCandidates(const Shape& shape) {
+  const std::vector<Shape> ladder = tessellationLadder(shape);
+  if (ladder.empty()) return ladder;
+  const auto parameter = [&](const Shape& s) {
+    switch (s.kind) {
+      case ShapeKind::Sphere:
+        return s.segments;
+      case ShapeKind::Torus:
+        return s.minorSegments;
+      case ShapeKind::Plane:
+        return s.divisions;
+      default:
+        return s.level;
+    }
+  };
+  const auto withParameter = [&](int n) {
+    Shape s = shape;
+    switch (s.kind) {
+      case ShapeKind::Sphere:
+        s.segments = n, s.rings = n / 2;
+        break;
+      case ShapeKind::Torus:
+        s.minorSegments = n, s.majorSegments = 2 * n;
+        break;
+      case ShapeKind::Plane:
+        s.divisions = n;
+        break;
+      default:
+        s.level = n;
+        break;
+    }
+    return s;
+  };
+  // Spheres keep an even segment count (rings = segments / 2).
+  const int step = shape.kind == ShapeKind::Sphere ? 2 : 1;
+  const int last = parameter(ladder.back());
+  std::vector<int> values;
+  for (const Shape& rung : ladder) values.push_back(parameter(rung));
+  for (int n = parameter(ladder.front()); n < last;) {
+    values.push_back(n);
+    int next = static_cast<int>(std::lround(n * 1.08 / step)) * step;
+    n = std::max(n + step, next);
+  }
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  std::vector<Shape> candidates;
+  for (int n : values) candidates.push_back(withParameter(n));
+  return candidates;
+}
+
 std::string tessellationText(const Shape& shape) {
   switch (shape.kind) {
     case ShapeKind::Sphere:
@@ -224,7 +274,7 @@ double AutoModel::predictError(ShadingMethod method, const AutoFeatures& feature
   auto table = m.tables.find(toString(features.kind));
   if (table == m.tables.end()) table = m.tables.find("any");
   if (table == m.tables.end()) return 1e9;
-  return table->second.lookup(turnIndex(method, features));
+  return table->second.lookup(zMargin * turnIndex(method, features));
 }
 
 double AutoModel::predictMs(ShadingMethod method, const AutoFeatures& features) const {
@@ -245,6 +295,13 @@ AutoModel parseAutoModel(const std::string& text, const std::string& source) {
   std::string field = "methods";
   try {
     if (json.contains("source")) model.source = json.at("source").get<std::string>();
+    if (json.contains("z_margin")) {
+      field = "z_margin";
+      model.zMargin = json.at("z_margin").get<double>();
+      if (!(model.zMargin >= 1.0) || !std::isfinite(model.zMargin)) {
+        throw InputError(source, field, std::to_string(model.zMargin), "must be a number >= 1");
+      }
+    }
     for (ShadingMethod method : kMethods) {
       const std::string name = toString(method);
       field = "methods." + name;
@@ -283,6 +340,7 @@ AutoModel parseAutoModel(const std::string& text, const std::string& source) {
 std::string toJson(const AutoModel& model) {
   nlohmann::ordered_json json;
   json["source"] = model.source;
+  json["z_margin"] = model.zMargin;
   for (ShadingMethod method : kMethods) {
     const AutoModel::Method& m = model.methods[static_cast<std::size_t>(method)];
     nlohmann::ordered_json out;
@@ -307,53 +365,112 @@ const AutoModel& fittedAutoModel() {
   return model;
 }
 
-std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
-                                            double tolerance, const AutoModel& model) {
+namespace {
+
+AutoCandidate measureCandidate(const Scene& scene, const Object& object, const Shape& shape,
+                               std::shared_ptr<const Mesh> mesh, int width, int height,
+                               const Mesh* finest) {
+  AutoCandidate c{shape, std::move(mesh), {}};
+  c.features = measureFeatures(scene, object, *c.mesh, width, height, finest);
+  return c;
+}
+
+void checkTolerance(double tolerance) {
   if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
     throw InputError("<command line>", "--tolerance", std::to_string(tolerance),
                      "must be a positive number (in 1/255)");
   }
+}
+
+}  // namespace
+
+std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t index, int width,
+                                          int height) {
+  const Object& object = scene.objects.at(index);
+  std::vector<AutoCandidate> candidates;
+  const std::vector<Shape> ladder = tessellationLadder(object.shape);
+  if (ladder.empty()) {
+    if (object.mesh) {
+      candidates.push_back(
+          measureCandidate(scene, object, object.shape, object.mesh, width, height, nullptr));
+    }
+    return candidates;
+  }
+  const std::shared_ptr<const Mesh> finest = buildMesh(ladder.back());
+  for (const Shape& shape : autoTessellationCandidates(object.shape)) {
+    candidates.push_back(
+        measureCandidate(scene, object, shape, buildMesh(shape), width, height, finest.get()));
+    // Finer than half a pixel per edge draws the same image at a higher cost.
+    if (candidates.back().features.edgePx < kFinestEdgePx) break;
+  }
+  return candidates;
+}
+
+AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& candidates,
+                       double tolerance, const AutoModel& model) {
+  checkTolerance(tolerance);
+  AutoChoice best, accurate;
+  bool haveBest = false, haveAccurate = false;
+  for (const AutoCandidate& candidate : candidates) {
+    for (ShadingMethod method : kMethods) {
+      AutoChoice c{object,
+                   method,
+                   candidate.shape,
+                   candidate.mesh,
+                   candidate.features,
+                   model.predictError(method, candidate.features),
+                   model.predictMs(method, candidate.features),
+                   false,
+                   model.turnIndex(method, candidate.features)};
+      if (c.predictedError <= tolerance && (!haveBest || c.predictedMs < best.predictedMs)) {
+        best = c;
+        best.meetsTolerance = true;
+        haveBest = true;
+      }
+      if (!haveAccurate || c.predictedError < accurate.predictedError ||
+          (c.predictedError == accurate.predictedError && c.predictedMs < accurate.predictedMs)) {
+        accurate = c;
+        haveAccurate = true;
+      }
+    }
+  }
+  return haveBest ? best : accurate;
+}
+
+std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
+                                            double tolerance, const AutoModel& model) {
+  checkTolerance(tolerance);
   std::vector<AutoChoice> choices;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& object = scene.objects[i];
     if (!object.mesh) continue;
-    std::vector<std::pair<Shape, std::shared_ptr<const Mesh>>> candidates;
     const std::vector<Shape> ladder = tessellationLadder(object.shape);
     if (ladder.empty()) {
-      candidates.emplace_back(object.shape, object.mesh);
-    } else {
-      for (const Shape& shape : ladder) candidates.emplace_back(shape, buildMesh(shape));
+      choices.push_back(chooseAmong(i, autoCandidates(scene, i, width, height), tolerance, model));
+      continue;
     }
-    AutoChoice best, accurate;
-    bool haveBest = false, haveAccurate = false;
-    const Mesh& finest = *candidates.back().second;
-    for (const auto& [shape, mesh] : candidates) {
-      const AutoFeatures features = measureFeatures(scene, object, *mesh, width, height, &finest);
+    // As autoCandidates, but coarse to fine only while a finer candidate can still be cheaper.
+    const std::shared_ptr<const Mesh> finest = buildMesh(ladder.back());
+    std::vector<AutoCandidate> candidates;
+    double bestMs = 0.0;
+    bool haveBest = false;
+    for (const Shape& shape : autoTessellationCandidates(object.shape)) {
+      candidates.push_back(
+          measureCandidate(scene, object, shape, buildMesh(shape), width, height, finest.get()));
+      const AutoFeatures& f = candidates.back().features;
+      double cheapest = 1e300;
       for (ShadingMethod method : kMethods) {
-        AutoChoice c{i,
-                     method,
-                     shape,
-                     mesh,
-                     features,
-                     model.predictError(method, features),
-                     model.predictMs(method, features),
-                     false,
-                     model.turnIndex(method, features)};
-        if (c.predictedError <= tolerance && (!haveBest || c.predictedMs < best.predictedMs)) {
-          best = c;
-          best.meetsTolerance = true;
+        const double ms = model.predictMs(method, f);
+        cheapest = std::min(cheapest, ms);
+        if (model.predictError(method, f) <= tolerance && (!haveBest || ms < bestMs)) {
+          bestMs = ms;
           haveBest = true;
         }
-        if (!haveAccurate || c.predictedError < accurate.predictedError ||
-            (c.predictedError == accurate.predictedError && c.predictedMs < accurate.predictedMs)) {
-          accurate = c;
-          haveAccurate = true;
-        }
       }
-      // Finer than half a pixel per edge draws the same image at a higher cost.
-      if (features.edgePx < kFinestEdgePx) break;
+      if (f.edgePx < kFinestEdgePx) break;
+      if (haveBest && cheapest > bestMs) break;
     }
-    choices.push_back(haveBest ? best : accurate);
+    choices.push_back(chooseAmong(i, candidates, tolerance, model));
   }
   return choices;
 }
