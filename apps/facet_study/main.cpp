@@ -468,6 +468,49 @@ facet::AutoModel fitModel(const std::vector<Point>& points, double quantile) {
         }
       }
     }
+    // Then each shape kind's own exponents, from the same grid, by the same criterion on its own
+    // points (the "any" table keeps the method's).
+    std::map<std::string, std::vector<const Point*>> kindPoints;
+    for (const Point& p : points) {
+      if (p.method == method) kindPoints[facet::toString(p.features.kind)].push_back(&p);
+    }
+    for (const auto& [kind, group] : kindPoints) {
+      double bestKindSpread = 1e300;
+      for (double a : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0}) {
+        for (double b : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+          for (double c : {0.0, 0.5, 1.0, 1.5}) {
+            facet::AutoModel probe;
+            auto& m = probe.methods[static_cast<std::size_t>(method)];
+            m.turnExponent = a;
+            m.sharpnessExponent = b;
+            m.sizeExponent = c;
+            std::vector<std::pair<double, double>> data;
+            for (const Point* p : group)
+              data.emplace_back(probe.turnIndex(method, p->features), p->error.p99);
+            // How well z orders the errors, whatever its scale: sorted by z, in runs of 12
+            // points, the squared spread of log(1 + p99) about each run's median.
+            std::sort(data.begin(), data.end());
+            double spread = 0.0;
+            for (std::size_t start = 0; start < data.size(); start += 12) {
+              std::vector<double> run;
+              for (std::size_t i = start; i < std::min(start + 12, data.size()); ++i)
+                run.push_back(std::log1p(data[i].second));
+              const double mid = median(run);
+              for (double v : run) spread += (v - mid) * (v - mid);
+            }
+            if (spread < bestKindSpread) {
+              facet::AutoModel::ErrorTable table = fitTable(data, quantile, nullptr);
+              bestKindSpread = spread;
+              table.ownExponents = true;
+              table.turnExponent = a;
+              table.sharpnessExponent = b;
+              table.sizeExponent = c;
+              fitted.tables[kind] = table;
+            }
+          }
+        }
+      }
+    }
 
     // Cost.
     std::vector<std::array<double, 3>> rows;
@@ -528,7 +571,7 @@ int run(int argc, char** argv) {
   std::optional<fs::path> modelSource, peerFile;
   bool quick = false;
   int frames = 7;
-  std::uint32_t heldoutSeed = 20261214;
+  std::uint32_t heldoutSeed = 314159;  // the held-out draw of the published figures
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string {
@@ -805,7 +848,7 @@ int run(int argc, char** argv) {
   bool found97 = false;
   for (double q : {0.5, 0.7, 0.8, 0.9, 1.0}) {
     facet::AutoModel trial = fitModel(fitPoints, q);
-    for (double margin : {1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0}) {
+    for (double margin : {1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0, 4.0}) {
       trial.zMargin = margin;
       const InSample r = inSample(trial);
       std::fprintf(stderr,

@@ -59,6 +59,9 @@ struct AutoModel {
   struct ErrorTable {
     std::vector<double> zUpper;
     std::vector<double> error;
+    // A table may have its own exponents (fitted per shape kind); else the method's apply.
+    bool ownExponents = false;
+    double turnExponent = 1.0, sharpnessExponent = 0.0, sizeExponent = 0.0;
     double lookup(double z) const;
   };
   struct Cost {
@@ -80,7 +83,8 @@ struct AutoModel {
   double zMargin = 1.0;
   std::string source;  // where the model came from
 
-  // z = t^a (1 + s)^b max(r, 1)^c. Phong interpolates the normal and the position, so t is the
+  // z = t^a (1 + s)^b max(r, 1)^c, with the exponents of the table for the object's kind where
+  // it has its own, else the method's. Phong interpolates the normal and the position, so t is the
   // normal's turn and s the shininess; flat and Gouraud sample the light and view directions once
   // per triangle or vertex too, so t adds their turns and s is the sharper of the shininess and the
   // spot cone.

@@ -259,22 +259,35 @@ double AutoModel::ErrorTable::lookup(double z) const {
   return error.back();
 }
 
+namespace {
+
+const AutoModel::ErrorTable* tableFor(const AutoModel::Method& m, ShapeKind kind) {
+  auto table = m.tables.find(toString(kind));
+  if (table == m.tables.end()) table = m.tables.find("any");
+  return table == m.tables.end() ? nullptr : &table->second;
+}
+
+}  // namespace
+
 double AutoModel::turnIndex(ShadingMethod method, const AutoFeatures& f) const {
   const Method& m = methods[static_cast<std::size_t>(method)];
+  const ErrorTable* table = tableFor(m, f.kind);
+  const bool own = table && table->ownExponents;
+  const double a = own ? table->turnExponent : m.turnExponent;
+  const double b = own ? table->sharpnessExponent : m.sharpnessExponent;
+  const double c = own ? table->sizeExponent : m.sizeExponent;
   const bool phong = method == ShadingMethod::Phong;
   const double turn = phong ? f.normalTurn : f.normalTurn + f.lightTurn + f.viewTurn;
   const double sharpness = phong ? f.shininess : std::max(f.shininess, f.spotSharpness);
-  return std::max(std::pow(turn, m.turnExponent) * std::pow(1.0 + sharpness, m.sharpnessExponent) *
-                      std::pow(std::max(f.screenRadiusPx, 1.0), m.sizeExponent),
+  return std::max(std::pow(turn, a) * std::pow(1.0 + sharpness, b) *
+                      std::pow(std::max(f.screenRadiusPx, 1.0), c),
                   kMinTurn);
 }
 
 double AutoModel::predictError(ShadingMethod method, const AutoFeatures& features) const {
-  const Method& m = methods[static_cast<std::size_t>(method)];
-  auto table = m.tables.find(toString(features.kind));
-  if (table == m.tables.end()) table = m.tables.find("any");
-  if (table == m.tables.end()) return 1e9;
-  return table->second.lookup(zMargin * turnIndex(method, features));
+  const ErrorTable* table = tableFor(methods[static_cast<std::size_t>(method)], features.kind);
+  if (!table) return 1e9;
+  return table->lookup(zMargin * turnIndex(method, features));
 }
 
 double AutoModel::predictMs(ShadingMethod method, const AutoFeatures& features) const {
@@ -318,6 +331,12 @@ AutoModel parseAutoModel(const std::string& text, const std::string& source) {
         AutoModel::ErrorTable table;
         table.zUpper = t.at("z_upper").get<std::vector<double>>();
         table.error = t.at("p99").get<std::vector<double>>();
+        if (t.contains("turn_exponent")) {
+          table.ownExponents = true;
+          table.turnExponent = t.at("turn_exponent").get<double>();
+          table.sharpnessExponent = t.at("sharpness_exponent").get<double>();
+          table.sizeExponent = t.at("size_exponent").get<double>();
+        }
         if (table.zUpper.size() != table.error.size() || table.error.empty() ||
             !std::is_sorted(table.zUpper.begin(), table.zUpper.end())) {
           throw InputError(source, field + ".z_upper",
@@ -352,6 +371,11 @@ std::string toJson(const AutoModel& model) {
                    {"per_pixel", m.cost.perPixel}};
     for (const auto& [kind, table] : m.tables) {
       out["tables"][kind] = {{"z_upper", table.zUpper}, {"p99", table.error}};
+      if (table.ownExponents) {
+        out["tables"][kind]["turn_exponent"] = table.turnExponent;
+        out["tables"][kind]["sharpness_exponent"] = table.sharpnessExponent;
+        out["tables"][kind]["size_exponent"] = table.sizeExponent;
+      }
     }
     json["methods"][toString(method)] = out;
   }
