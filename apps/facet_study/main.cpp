@@ -571,7 +571,7 @@ int run(int argc, char** argv) {
   std::optional<fs::path> modelSource, peerFile;
   bool quick = false;
   int frames = 7;
-  std::uint32_t heldoutSeed = 314159;  // the held-out draw of the published figures
+  std::uint32_t heldoutSeed = 271828;  // the held-out draw of the published figures
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string {
@@ -846,41 +846,46 @@ int run(int argc, char** argv) {
   facet::AutoModel model;
   double quantileUsed = 0.0, marginUsed = 1.0, inSampleRate = 0.0, inSampleCost = 0.0;
   bool found97 = false;
-  for (double q : {0.5, 0.7, 0.8, 0.9, 1.0}) {
-    facet::AutoModel trial = fitModel(fitPoints, q);
-    for (double margin : {1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0, 4.0}) {
-      trial.zMargin = margin;
-      const InSample r = inSample(trial);
-      std::fprintf(stderr,
-                   "facet_study: bin quantile %.2f, z margin %.2f: %.1f%% of training cases "
-                   "within E, predicted cost %.2f x the cheapest\n",
-                   q, margin, 100.0 * r.withinE, r.costRatio);
-      const bool good = r.withinE >= 0.97;
-      if ((good && (!found97 || r.costRatio < inSampleCost)) ||
-          (!good && !found97 && r.withinE > inSampleRate)) {
-        model = trial;
-        quantileUsed = q;
-        marginUsed = margin;
-        inSampleRate = r.withinE;
-        inSampleCost = r.costRatio;
-        found97 |= good;
+  for (bool between : {true, false}) {
+    for (double q : {0.5, 0.7, 0.8, 0.9, 1.0}) {
+      facet::AutoModel trial = fitModel(fitPoints, q);
+      trial.betweenRungs = between;
+      for (double margin : {1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0, 4.0}) {
+        trial.zMargin = margin;
+        const InSample r = inSample(trial);
+        std::fprintf(stderr,
+                     "facet_study: %s, bin quantile %.2f, z margin %.2f: %.1f%% of training "
+                     "cases within E, predicted cost %.2f x the cheapest\n",
+                     between ? "between rungs" : "rungs only", q, margin, 100.0 * r.withinE,
+                     r.costRatio);
+        const bool good = r.withinE >= 0.97;
+        if ((good && (!found97 || r.costRatio < inSampleCost)) ||
+            (!good && !found97 && r.withinE > inSampleRate)) {
+          model = trial;
+          quantileUsed = q;
+          marginUsed = margin;
+          inSampleRate = r.withinE;
+          inSampleCost = r.costRatio;
+          found97 |= good;
+        }
+        if (good) break;  // a wider margin only costs more
       }
-      if (good) break;  // a wider margin only costs more
     }
   }
   {
     char source[200];
     std::snprintf(source, sizeof source,
-                  "facet_study fit of %zu points, bin quantile %.2f, z margin %.2f",
-                  fitPoints.size(), quantileUsed, marginUsed);
+                  "facet_study fit of %zu points, bin quantile %.2f, z margin %.2f, %s",
+                  fitPoints.size(), quantileUsed, marginUsed,
+                  model.betweenRungs ? "between rungs" : "rungs only");
     model.source = source;
   }
   std::fprintf(
       stderr,
-      "facet_study: chosen bin quantile %.2f, z margin %.2f (%.1f%% within E in training); "
+      "facet_study: chosen %s, bin quantile %.2f, z margin %.2f (%.1f%% within E in training); "
       "calibration rendered %d choices (%.0f s)\n",
-      quantileUsed, marginUsed, 100.0 * inSampleRate, calibrationRenders,
-      msSince(studyStart) / 1000.0);
+      model.betweenRungs ? "between rungs" : "rungs only", quantileUsed, marginUsed,
+      100.0 * inSampleRate, calibrationRenders, msSince(studyStart) / 1000.0);
   const auto setZ = [&](std::vector<Point>& set) {
     for (Point& p : set) p.z = model.turnIndex(p.method, p.features);
   };
@@ -1028,6 +1033,7 @@ int run(int argc, char** argv) {
           << "  \"points\": " << all.size() + map.size() << ",\n"
           << "  \"ray_cast_s\": " << study.rayCastMs / 1000.0 << ",\n"
           << "  \"fit\": {\"bin_quantile\": " << quantileUsed << ", \"z_margin\": " << marginUsed
+          << ", \"between_rungs\": " << (model.betweenRungs ? "true" : "false")
           << ", \"training_within_tolerance\": " << inSampleRate
           << ", \"training_predicted_cost_ratio\": " << inSampleCost << "},\n"
           << "  \"study_s\": " << msSince(studyStart) / 1000.0 << ",\n"

@@ -81,6 +81,9 @@ struct AutoModel {
   // The calibrated margin: errors are looked up at zMargin * z (>= 1), so that a choice between
   // the swept rungs keeps a margin below E (fitted with the tables; 1 in models without one).
   double zMargin = 1.0;
+  // Whether the choice may take tessellations between the swept rungs (fitted: the study keeps
+  // whichever candidate set costs less on its training scenes at the same accuracy).
+  bool betweenRungs = true;
   std::string source;  // where the model came from
 
   // z = t^a (1 + s)^b max(r, 1)^c, with the exponents of the table for the object's kind where
@@ -117,6 +120,7 @@ struct AutoCandidate {
   Shape shape;
   std::shared_ptr<const Mesh> mesh;
   AutoFeatures features;
+  bool swept = false;  // one of tessellationLadder's rungs (or the object's own mesh)
 };
 // The candidates of one object, coarse to fine (all of autoTessellationCandidates, or the object's
 // own mesh), measured in the view; the highlight is searched on the finest swept rung.

@@ -308,6 +308,7 @@ AutoModel parseAutoModel(const std::string& text, const std::string& source) {
   std::string field = "methods";
   try {
     if (json.contains("source")) model.source = json.at("source").get<std::string>();
+    if (json.contains("between_rungs")) model.betweenRungs = json.at("between_rungs").get<bool>();
     if (json.contains("z_margin")) {
       field = "z_margin";
       model.zMargin = json.at("z_margin").get<double>();
@@ -360,6 +361,7 @@ std::string toJson(const AutoModel& model) {
   nlohmann::ordered_json json;
   json["source"] = model.source;
   json["z_margin"] = model.zMargin;
+  json["between_rungs"] = model.betweenRungs;
   for (ShadingMethod method : kMethods) {
     const AutoModel::Method& m = model.methods[static_cast<std::size_t>(method)];
     nlohmann::ordered_json out;
@@ -394,9 +396,15 @@ namespace {
 AutoCandidate measureCandidate(const Scene& scene, const Object& object, const Shape& shape,
                                std::shared_ptr<const Mesh> mesh, int width, int height,
                                const Mesh* finest) {
-  AutoCandidate c{shape, std::move(mesh), {}};
+  AutoCandidate c{shape, std::move(mesh), {}, false};
   c.features = measureFeatures(scene, object, *c.mesh, width, height, finest);
   return c;
+}
+
+bool isSwept(const std::vector<Shape>& ladder, const Shape& shape) {
+  const std::string text = tessellationText(shape);
+  return std::any_of(ladder.begin(), ladder.end(),
+                     [&](const Shape& rung) { return tessellationText(rung) == text; });
 }
 
 void checkTolerance(double tolerance) {
@@ -417,6 +425,7 @@ std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t index,
     if (object.mesh) {
       candidates.push_back(
           measureCandidate(scene, object, object.shape, object.mesh, width, height, nullptr));
+      candidates.back().swept = true;
     }
     return candidates;
   }
@@ -424,6 +433,7 @@ std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t index,
   for (const Shape& shape : autoTessellationCandidates(object.shape)) {
     candidates.push_back(
         measureCandidate(scene, object, shape, buildMesh(shape), width, height, finest.get()));
+    candidates.back().swept = isSwept(ladder, shape);
     // Finer than half a pixel per edge draws the same image at a higher cost.
     if (candidates.back().features.edgePx < kFinestEdgePx) break;
   }
@@ -436,6 +446,7 @@ AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& can
   AutoChoice best, accurate;
   bool haveBest = false, haveAccurate = false;
   for (const AutoCandidate& candidate : candidates) {
+    if (!model.betweenRungs && !candidate.swept) continue;
     for (ShadingMethod method : kMethods) {
       AutoChoice c{object,
                    method,
@@ -479,8 +490,11 @@ std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int h
     double bestMs = 0.0;
     bool haveBest = false;
     for (const Shape& shape : autoTessellationCandidates(object.shape)) {
+      const bool swept = isSwept(ladder, shape);
+      if (!model.betweenRungs && !swept) continue;
       candidates.push_back(
           measureCandidate(scene, object, shape, buildMesh(shape), width, height, finest.get()));
+      candidates.back().swept = swept;
       const AutoFeatures& f = candidates.back().features;
       double cheapest = 1e300;
       for (ShadingMethod method : kMethods) {

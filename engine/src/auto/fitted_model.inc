@@ -1,16 +1,17 @@
 // Written by apps/facet_study (scripts/study.sh) from its fit; the same model as
 // docs/study/auto_model.json. Regenerate, do not edit.
 R"json({
- "source": "facet_study fit of 2226 points, bin quantile 0.90, z margin 1.25",
- "z_margin": 1.25,
+ "source": "facet_study fit of 2226 points, bin quantile 0.90, z margin 1.00, rungs only",
+ "z_margin": 1.0,
+ "between_rungs": false,
  "methods": {
   "flat": {
    "turn_exponent": 2.0,
    "sharpness_exponent": 0.0,
    "size_exponent": 0.5,
    "cost": {
-    "base": 0.20047749854926233,
-    "per_triangle": 0.0004492251383995445,
+    "base": 0.25888430610432833,
+    "per_triangle": 0.00047848898113516276,
     "per_pixel": 0.0
    },
    "tables": {
@@ -409,8 +410,8 @@ R"json({
    "sharpness_exponent": 0.25,
    "size_exponent": 0.5,
    "cost": {
-    "base": 0.22383166707677396,
-    "per_triangle": 0.00035018057665086986,
+    "base": 0.2818020927422763,
+    "per_triangle": 0.0003542417476526424,
     "per_pixel": 0.0
    },
    "tables": {
@@ -989,9 +990,9 @@ R"json({
    "sharpness_exponent": 0.0,
    "size_exponent": 0.5,
    "cost": {
-    "base": 1.034398829465837,
-    "per_triangle": 0.00048006715693039883,
-    "per_pixel": 0.0
+    "base": 0.6815620892362162,
+    "per_triangle": 0.00048689832048672335,
+    "per_pixel": 6.908662539459201e-06
    },
    "tables": {
     "any": {
