@@ -175,7 +175,7 @@ TEST(AutoMethod, ABadToleranceOrModelIsRejected) {
   EXPECT_THROW(facet::parseAutoModel(json, "m.json"), facet::InputError);
 }
 
-TEST(AutoMethod, CandidatesHoldEverySweptRungAndStepsOfAtMostEightPercent) {
+TEST(AutoMethod, CandidatesHoldEverySweptRungAndStepsOfAboutEightPercent) {
   facet::Shape sphere;
   sphere.kind = facet::ShapeKind::Sphere;
   const auto ladder = facet::tessellationLadder(sphere);
@@ -191,10 +191,10 @@ TEST(AutoMethod, CandidatesHoldEverySweptRungAndStepsOfAtMostEightPercent) {
   for (std::size_t i = 1; i < candidates.size(); ++i) {
     EXPECT_GT(candidates[i].segments, candidates[i - 1].segments);
     EXPECT_EQ(candidates[i].segments % 2, 0);
-    // Two segments (the even step) or at most 8% more (rounded).
+    // Two segments (the even step) or 8% more, rounded to an even count.
+    const int previous = candidates[i - 1].segments;
     EXPECT_LE(candidates[i].segments,
-              std::max(candidates[i - 1].segments + 2,
-                       static_cast<int>(std::lround(candidates[i - 1].segments * 1.09))))
+              std::max(previous + 2, 2 * static_cast<int>(std::lround(previous * 1.08 / 2.0))))
         << candidates[i].segments;
   }
   facet::Shape cube;

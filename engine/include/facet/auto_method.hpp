@@ -48,8 +48,8 @@ AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mes
 // Empty for shapes without a tessellation parameter (cube, mesh): only the method is chosen.
 std::vector<Shape> tessellationLadder(const Shape& shape);
 // The tessellations the automatic choice considers, coarse to fine: every swept rung and, between
-// them, steps of at most ~8% in segments (divisions, level), so that the choice is not held to the
-// sweep's 1.5x rungs. Empty where tessellationLadder is.
+// them, steps of about 8% in segments (divisions, level; rounded), so that the choice is not held
+// to the sweep's 1.5x rungs. Empty where tessellationLadder is.
 std::vector<Shape> autoTessellationCandidates(const Shape& shape);
 // The ladder parameter of a shape as text, e.g. "segments 32", "level 6".
 std::string tessellationText(const Shape& shape);
