@@ -181,7 +181,7 @@ for ax, m in zip(axes, METHODS):
                 ax.step([zs[0] / 1.33] + zs, [max(v, FLOOR) for v in table["p99"]], where="pre", color=colour, lw=1.3, label=f"{kind} (fit; x: held-out)")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel(f"z = t^{t['turn_exponent']:g} (1+s)^{t['sharpness_exponent']:g} r^{t['size_exponent']:g}")
+    ax.set_xlabel("z = t^a (1+s)^b r^c (a, b, c per shape kind: auto_model.json)")
     ax.set_ylabel("p99 error (1/255)")
     ax.set_title(m)
     ax.legend(fontsize=7)
