@@ -47,6 +47,10 @@ AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mes
 // The tessellations the choice considers for a shape, coarse to fine (the grid the study sweeps).
 // Empty for shapes without a tessellation parameter (cube, mesh): only the method is chosen.
 std::vector<Shape> tessellationLadder(const Shape& shape);
+// The tessellations the automatic choice considers, coarse to fine: every swept rung and, between
+// them, steps of about 8% in segments (divisions, level; rounded), so that the choice is not held
+// to the sweep's 1.5x rungs. Empty where tessellationLadder is.
+std::vector<Shape> autoTessellationCandidates(const Shape& shape);
 // The ladder parameter of a shape as text, e.g. "segments 32", "level 6".
 std::string tessellationText(const Shape& shape);
 
@@ -55,6 +59,9 @@ struct AutoModel {
   struct ErrorTable {
     std::vector<double> zUpper;
     std::vector<double> error;
+    // A table may have its own exponents (fitted per shape kind); else the method's apply.
+    bool ownExponents = false;
+    double turnExponent = 1.0, sharpnessExponent = 0.0, sizeExponent = 0.0;
     double lookup(double z) const;
   };
   struct Cost {
@@ -70,10 +77,17 @@ struct AutoModel {
     std::map<std::string, ErrorTable> tables;
     Cost cost;
   };
-  Method methods[3];   // indexed by ShadingMethod
+  Method methods[3];  // indexed by ShadingMethod
+  // The calibrated margin: errors are looked up at zMargin * z (>= 1), so that a choice between
+  // the swept rungs keeps a margin below E (fitted with the tables; 1 in models without one).
+  double zMargin = 1.0;
+  // Whether the choice may take tessellations between the swept rungs (fitted: the study keeps
+  // whichever candidate set costs less on its training scenes at the same accuracy).
+  bool betweenRungs = true;
   std::string source;  // where the model came from
 
-  // z = t^a (1 + s)^b max(r, 1)^c. Phong interpolates the normal and the position, so t is the
+  // z = t^a (1 + s)^b max(r, 1)^c, with the exponents of the table for the object's kind where
+  // it has its own, else the method's. Phong interpolates the normal and the position, so t is the
   // normal's turn and s the shininess; flat and Gouraud sample the light and view directions once
   // per triangle or vertex too, so t adds their turns and s is the sharper of the shininess and the
   // spot cone.
@@ -101,7 +115,25 @@ struct AutoChoice {
   double turnIndex = 0.0;       // the model's z for this choice
 };
 
+// One tessellation of an object with its features in the view.
+struct AutoCandidate {
+  Shape shape;
+  std::shared_ptr<const Mesh> mesh;
+  AutoFeatures features;
+  bool swept = false;  // one of tessellationLadder's rungs (or the object's own mesh)
+};
+// The candidates of one object, coarse to fine (all of autoTessellationCandidates, or the object's
+// own mesh), measured in the view; the highlight is searched on the finest swept rung.
+std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t object, int width,
+                                          int height);
+// The rule itself: the candidate x method with the least predicted ms among those predicted within
+// `tolerance`; if none, the one predicted most accurate.
+AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& candidates,
+                       double tolerance, const AutoModel& model);
+
 // One choice per object with a mesh. Throws InputError for a tolerance that is not positive.
+// The same as chooseAmong over autoCandidates, but stops measuring finer candidates once every
+// method's predicted cost exceeds the best found (the cost grows with triangles).
 std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
                                             double tolerance,
                                             const AutoModel& model = fittedAutoModel());
