@@ -16,8 +16,8 @@
 #include "gpu_layout.hpp"
 #include "pipeline_library.hpp"
 #include "renderer_internal.hpp"
-#include "vk/barrier.hpp"
 #include "vk/check.hpp"
+#include "vk/commands.hpp"
 #include "vk/context.hpp"
 #include "vk/resources.hpp"
 
@@ -610,22 +610,7 @@ struct Renderer::Impl {
                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     }
     if (hooked) hooks->afterRendering(cmd, target.color.get(), extent);
-    if (readback) {
-      VkBufferImageCopy region{};
-      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-      region.imageExtent = {extent.width, extent.height, 1};
-      vkCmdCopyImageToBuffer(cmd, target.color.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                             target.readback.get(), 1, &region);
-      VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-      toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-      toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-      toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-      toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-      VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-      dependency.memoryBarrierCount = 1;
-      dependency.pMemoryBarriers = &toHost;
-      vkCmdPipelineBarrier2(cmd, &dependency);
-    }
+    if (readback) vk::copyImageToHost(cmd, target.color.get(), extent, target.readback.get());
     FACET_VK_CHECK(vkEndCommandBuffer(cmd));
   }
 

@@ -7,8 +7,8 @@
 
 #include "facet/errors.hpp"
 #include "renderer_internal.hpp"
-#include "vk/barrier.hpp"
 #include "vk/check.hpp"
+#include "vk/commands.hpp"
 #include "vk/context.hpp"
 #include "vk/handle.hpp"
 #include "vk/resources.hpp"
@@ -75,22 +75,6 @@ const char* vulkanPresentModeName(VkPresentModeKHR mode) {
     default:
       return "other";
   }
-}
-
-void copyToHost(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer) {
-  VkBufferImageCopy region{};
-  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {extent.width, extent.height, 1};
-  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
-  VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.memoryBarrierCount = 1;
-  dependency.pMemoryBarriers = &toHost;
-  vkCmdPipelineBarrier2(cmd, &dependency);
 }
 
 vk::Semaphore makeSemaphore(VkDevice device) {
@@ -293,7 +277,7 @@ struct Presenter::Impl {
       vk::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, transfer,
                        VK_ACCESS_2_TRANSFER_WRITE_BIT, transfer, VK_ACCESS_2_TRANSFER_READ_BIT,
                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-      copyToHost(cmd, target, size, captureBuffer.get());
+      vk::copyImageToHost(cmd, target, size, captureBuffer.get());
       vk::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, transfer, VK_ACCESS_2_NONE,
                        VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
@@ -303,7 +287,7 @@ struct Presenter::Impl {
     vk::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, transfer,
                      VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
-    if (capture) copyToHost(cmd, color, size, captureBuffer.get());
+    if (capture) vk::copyImageToHost(cmd, color, size, captureBuffer.get());
   }
 
   PresentStatus present(const Scene& scene, std::optional<ShadingMethod> method, Image* capture) {
