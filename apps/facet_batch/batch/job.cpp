@@ -21,6 +21,7 @@
 #include "batch/output_template.hpp"
 #include "facet/errors.hpp"
 #include "facet/scene_loader.hpp"
+#include "facet/strict_json.hpp"
 
 namespace facet::batch {
 
@@ -97,109 +98,9 @@ std::string reasonOf(const InputError& e) {
   return head <= what.size() ? what.substr(head) : what;
 }
 
-// The 1-based line of a byte offset and that line's text, for syntax errors.
-std::pair<std::size_t, std::string> lineAt(const std::string& text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  const std::size_t line =
-      1 + static_cast<std::size_t>(
-              std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-  const std::size_t start = offset == 0 ? std::string::npos : text.rfind('\n', offset - 1);
-  const std::size_t begin = start == std::string::npos ? 0 : start + 1;
-  std::size_t end = text.find('\n', begin);
-  if (end == std::string::npos) end = text.size();
-  std::string lineText = text.substr(begin, end - begin);
-  if (!lineText.empty() && lineText.back() == '\r') lineText.pop_back();
-  const auto first = lineText.find_first_not_of(" \t");
-  lineText = first == std::string::npos ? std::string() : lineText.substr(first);
-  if (lineText.size() > kQuotedValueLength)
-    lineText = lineText.substr(0, kQuotedValueLength - 3) + "...";
-  return {line, lineText};
-}
-
-std::string withoutExceptionId(const std::string& what) {
-  const auto bracket = what.find("] ");
-  if (what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
-    return what.substr(bracket + 2);
-  return what;
-}
-
-// nlohmann keeps the last of two equal keys; a job file must not. Also bounds the nesting. The
-// paths are the ones the reader uses: a top-level array is "jobs", a JSON Lines line "line N:".
-class DuplicateKeyCheck {
- public:
-  DuplicateKeyCheck(const std::string& source, std::string rootPath)
-      : source_(source), rootPath_(std::move(rootPath)) {}
-
-  bool operator()(int depth, nlohmann::json::parse_event_t event, Json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
-    if (depth > kMaxDepth)
-      throw InputError(source_, frames_.empty() ? "(document)" : frames_.back().path,
-                       "(nested " + std::to_string(depth) + " deep)",
-                       "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
-    switch (event) {
-      case Event::object_start:
-        frames_.push_back({false, childPath(false), {}, {}, 0});
-        break;
-      case Event::array_start:
-        frames_.push_back({true, childPath(true), {}, {}, 0});
-        break;
-      case Event::key: {
-        Frame& frame = frames_.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second)
-          throw InputError(source_, member(frame.path, frame.key), "(given twice)",
-                           "duplicate key (each key may appear once per JSON object)");
-        break;
-      }
-      case Event::object_end:
-      case Event::array_end:
-        frames_.pop_back();
-        elementDone();
-        break;
-      case Event::value:
-        elementDone();
-        break;
-    }
-    return true;
-  }
-
- private:
-  struct Frame {
-    bool array;
-    std::string path;
-    std::set<std::string> keys;
-    std::string key;
-    std::size_t index;
-  };
-  std::string childPath(bool array) const {
-    if (frames_.empty()) return array && rootPath_.empty() ? "jobs" : rootPath_;
-    const Frame& parent = frames_.back();
-    return parent.array ? element(parent.path, parent.index) : member(parent.path, parent.key);
-  }
-  void elementDone() {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-  }
-
-  static constexpr int kMaxDepth = 64;
-  const std::string& source_;
-  std::string rootPath_;
-  std::vector<Frame> frames_;
-};
-
 Json parseJson(const std::string& text, const std::string& source, const std::string& prefix,
                std::size_t firstLine) {
-  try {
-    DuplicateKeyCheck duplicates(source, prefix);
-    return Json::parse(text, std::ref(duplicates), /*allow_exceptions=*/true,
-                       /*ignore_comments=*/true);
-  } catch (const Json::parse_error& e) {
-    const auto [line, lineText] = lineAt(text, e.byte == 0 ? 0 : e.byte - 1);
-    throw InputError(source, "line " + std::to_string(firstLine + line - 1), "\"" + lineText + "\"",
-                     "invalid JSON: " + withoutExceptionId(e.what()));
-  } catch (const Json::out_of_range& e) {
-    throw InputError(source, prefix.empty() ? "(document)" : prefix, "",
-                     "invalid JSON: " + withoutExceptionId(e.what()));
-  }
+  return parseStrictJson(text, source, {prefix, "jobs", firstLine});
 }
 
 // A job field as written, and where: layers (defaults, the job, a sweep value) replace each

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "facet/errors.hpp"
+#include "facet/strict_json.hpp"
 #include "gltf/uri_rules.hpp"
 #include "scene/scene_checks.hpp"
 
@@ -828,102 +829,6 @@ class SceneReader {
   std::vector<std::pair<Shape, std::shared_ptr<const Mesh>>> meshes_;
 };
 
-// The 1-based line of a byte offset, and that line's text (for parse error messages).
-std::pair<std::size_t, std::string> lineAt(const std::string& text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  const std::size_t line =
-      1 + static_cast<std::size_t>(
-              std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-  const std::size_t start = offset == 0 ? 0 : text.rfind('\n', offset - 1);
-  const std::size_t begin = start == std::string::npos || offset == 0 ? 0 : start + 1;
-  std::size_t end = text.find('\n', begin);
-  if (end == std::string::npos) end = text.size();
-  std::string lineText = text.substr(begin, end - begin);
-  if (!lineText.empty() && lineText.back() == '\r') lineText.pop_back();
-  const auto first = lineText.find_first_not_of(" \t");
-  lineText = first == std::string::npos ? std::string() : lineText.substr(first);
-  if (lineText.size() > kQuotedValueLength) {
-    lineText = lineText.substr(0, kQuotedValueLength - 3) + "...";
-  }
-  return {line, lineText};
-}
-
-// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ...".
-std::string withoutExceptionId(const std::string& what) {
-  const auto bracket = what.find("] ");
-  if (what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos) {
-    return what.substr(bracket + 2);
-  }
-  return what;
-}
-
-// nlohmann keeps the last of two equal keys silently; a scene file must not (a pasted
-// "diffuse" twice is a mistake). The parser callback sees every key with its nesting.
-class DuplicateKeyCheck {
- public:
-  explicit DuplicateKeyCheck(const std::string& source) : source_(source) {}
-
-  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, Json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
-    switch (event) {
-      case Event::object_start:
-        checkDepth();
-        frames_.push_back({false, childPath(), {}, {}, 0});
-        break;
-      case Event::array_start:
-        checkDepth();
-        frames_.push_back({true, childPath(), {}, {}, 0});
-        break;
-      case Event::key: {
-        Frame& frame = frames_.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second) {
-          throw InputError(source_, member(frame.path, frame.key), "(given twice)",
-                           "duplicate key (each key may appear once per JSON object)");
-        }
-        break;
-      }
-      case Event::object_end:
-      case Event::array_end:
-        frames_.pop_back();
-        elementDone();
-        break;
-      case Event::value:
-        elementDone();
-        break;
-    }
-    return true;
-  }
-
- private:
-  struct Frame {
-    bool array;
-    std::string path;
-    std::set<std::string> keys;
-    std::string key;
-    std::size_t index;
-  };
-
-  std::string childPath() const {
-    if (frames_.empty()) return "";
-    const Frame& parent = frames_.back();
-    return parent.array ? element(parent.path, parent.index) : member(parent.path, parent.key);
-  }
-  void elementDone() {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-  }
-
-  const std::string& source_;
-  // A scene nests a few levels; a hostile file nesting thousands would cost memory and stack.
-  static constexpr std::size_t kMaxDepth = 64;
-  void checkDepth() const {
-    if (frames_.size() >= kMaxDepth)
-      throw InputError(source_, childPath(), "(nested " + std::to_string(frames_.size()) + " deep)",
-                       "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
-  }
-  std::vector<Frame> frames_;
-};
-
 }  // namespace
 
 Scene parseScene(const std::string& jsonText, const std::string& source) {
@@ -932,30 +837,7 @@ Scene parseScene(const std::string& jsonText, const std::string& source) {
 
 Scene parseScene(const std::string& jsonText, const std::string& source,
                  const std::filesystem::path& baseDir, const GltfOptions& gltf) {
-  Json root;
-  try {
-    DuplicateKeyCheck duplicates(source);
-    root = Json::parse(jsonText, std::ref(duplicates), /*allow_exceptions=*/true,
-                       /*ignore_comments=*/true);
-  } catch (const Json::parse_error& e) {
-    // e.byte counts from 1 and points at (or just past) the offending character.
-    const auto [line, lineText] = lineAt(jsonText, e.byte == 0 ? 0 : e.byte - 1);
-    throw InputError(source, "line " + std::to_string(line), "\"" + lineText + "\"",
-                     "invalid JSON: " + withoutExceptionId(e.what()));
-  } catch (const Json::out_of_range& e) {
-    // A number too large for a double ("1e400"): nlohmann names the token but not where it is.
-    const std::string why = withoutExceptionId(e.what());
-    std::size_t offset = std::string::npos;
-    if (const auto open = why.find('\''), close = why.rfind('\'');
-        open != std::string::npos && close > open) {
-      offset = jsonText.find(why.substr(open + 1, close - open - 1));
-    }
-    if (offset == std::string::npos)
-      throw InputError(source, "(document)", "", "invalid JSON: " + why);
-    const auto [line, lineText] = lineAt(jsonText, offset);
-    throw InputError(source, "line " + std::to_string(line), "\"" + lineText + "\"",
-                     "invalid JSON: " + why);
-  }
+  const Json root = parseStrictJson(jsonText, source);
   try {
     return baseDir.empty() ? SceneReader(source).read(root)
                            : SceneReader(source, &baseDir, &gltf).read(root);

@@ -1,0 +1,159 @@
+#include "facet/strict_json.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <functional>
+#include <set>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "facet/errors.hpp"
+
+namespace facet {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr std::size_t kQuotedLineLength = 60;
+
+// "jobs[3]" + "size" -> "jobs[3].size"; "line 7:" + "size" -> "line 7: size".
+std::string member(const std::string& prefix, std::string_view key) {
+  if (prefix.empty()) return std::string(key);
+  if (prefix.back() == ':') return prefix + " " + std::string(key);
+  return prefix + "." + std::string(key);
+}
+
+std::string element(const std::string& prefix, std::size_t index) {
+  return prefix + "[" + std::to_string(index) + "]";
+}
+
+// The 1-based line of a byte offset, and that line's text (for parse error messages).
+std::pair<std::size_t, std::string> lineAt(const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  const std::size_t line =
+      1 + static_cast<std::size_t>(
+              std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  const std::size_t start = offset == 0 ? std::string::npos : text.rfind('\n', offset - 1);
+  const std::size_t begin = start == std::string::npos ? 0 : start + 1;
+  std::size_t end = text.find('\n', begin);
+  if (end == std::string::npos) end = text.size();
+  std::string lineText = text.substr(begin, end - begin);
+  if (!lineText.empty() && lineText.back() == '\r') lineText.pop_back();
+  const auto first = lineText.find_first_not_of(" \t");
+  lineText = first == std::string::npos ? std::string() : lineText.substr(first);
+  if (lineText.size() > kQuotedLineLength)
+    lineText = lineText.substr(0, kQuotedLineLength - 3) + "...";
+  return {line, lineText};
+}
+
+std::string withoutExceptionId(const std::string& what) {
+  const auto bracket = what.find("] ");
+  if (what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+    return what.substr(bracket + 2);
+  return what;
+}
+
+// nlohmann keeps the last of two equal keys silently; Facet's files must not (a pasted
+// "diffuse" twice is a mistake). The parser callback sees every key with its nesting.
+class DuplicateKeyCheck {
+ public:
+  DuplicateKeyCheck(const std::string& source, const StrictJsonOptions& options)
+      : source_(source), options_(options) {}
+
+  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    using Event = Json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+        checkDepth(false);
+        frames_.push_back({false, childPath(false), {}, {}, 0});
+        break;
+      case Event::array_start:
+        checkDepth(true);
+        frames_.push_back({true, childPath(true), {}, {}, 0});
+        break;
+      case Event::key: {
+        Frame& frame = frames_.back();
+        frame.key = parsed.get<std::string>();
+        if (!frame.keys.insert(frame.key).second)
+          throw InputError(source_, member(frame.path, frame.key), "(given twice)",
+                           "duplicate key (each key may appear once per JSON object)");
+        break;
+      }
+      case Event::object_end:
+      case Event::array_end:
+        frames_.pop_back();
+        elementDone();
+        break;
+      case Event::value:
+        elementDone();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::string path;
+    std::set<std::string> keys;
+    std::string key;
+    std::size_t index;
+  };
+
+  std::string childPath(bool array) const {
+    if (frames_.empty())
+      return array && options_.rootPath.empty() ? options_.topArrayName : options_.rootPath;
+    const Frame& parent = frames_.back();
+    return parent.array ? element(parent.path, parent.index) : member(parent.path, parent.key);
+  }
+  void elementDone() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  // Files nest a few levels; a hostile file nesting thousands would cost memory and stack.
+  static constexpr std::size_t kMaxDepth = 64;
+  void checkDepth(bool array) const {
+    if (frames_.size() >= kMaxDepth)
+      throw InputError(source_, childPath(array),
+                       "(nested " + std::to_string(frames_.size()) + " deep)",
+                       "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  }
+
+  const std::string& source_;
+  const StrictJsonOptions& options_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
+Json parseStrictJson(const std::string& text, const std::string& source,
+                     const StrictJsonOptions& options) {
+  auto lineField = [&](std::size_t line) {
+    return "line " + std::to_string(options.firstLine + line - 1);
+  };
+  try {
+    DuplicateKeyCheck duplicates(source, options);
+    return Json::parse(text, std::ref(duplicates), /*allow_exceptions=*/true,
+                       /*ignore_comments=*/true);
+  } catch (const Json::parse_error& e) {
+    // e.byte counts from 1 and points at (or just past) the offending character.
+    const auto [line, lineText] = lineAt(text, e.byte == 0 ? 0 : e.byte - 1);
+    throw InputError(source, lineField(line), "\"" + lineText + "\"",
+                     "invalid JSON: " + withoutExceptionId(e.what()));
+  } catch (const Json::out_of_range& e) {
+    // A number too large for a double ("1e400"): nlohmann names the token but not where it is.
+    const std::string why = withoutExceptionId(e.what());
+    std::size_t offset = std::string::npos;
+    if (const auto open = why.find('\''), close = why.rfind('\'');
+        open != std::string::npos && close > open) {
+      offset = text.find(why.substr(open + 1, close - open - 1));
+    }
+    if (offset == std::string::npos)
+      throw InputError(source, options.rootPath.empty() ? "(document)" : options.rootPath, "",
+                       "invalid JSON: " + why);
+    const auto [line, lineText] = lineAt(text, offset);
+    throw InputError(source, lineField(line), "\"" + lineText + "\"", "invalid JSON: " + why);
+  }
+}
+
+}  // namespace facet
