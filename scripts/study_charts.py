@@ -162,7 +162,8 @@ fig.savefig(os.path.join(out, "stability_map.png"), dpi=110)
 fig.savefig(os.path.join(out, "stability_map.svg"))
 plt.close(fig)
 
-# 5. The auto model: measured p99 against z with the fitted step function, per shape kind.
+# 5. The auto model: measured p99 against z = 1 + the estimate, with the fitted step function, per
+# shape kind.
 model = json.load(open(os.path.join(out, "auto_model.json")))
 KINDS = {"sphere": "#1f77b4", "torus": "#ff7f0e", "plane": "#2ca02c", "teapot": "#9467bd"}
 fig, axes = plt.subplots(1, 3, figsize=(15, 4.8))
@@ -171,18 +172,20 @@ for ax, m in zip(axes, METHODS):
     t = model["methods"][m]
     for kind, colour in KINDS.items():
         sel = [r for r in fitset if r["method"] == m and r["scene"] == kind]
-        ax.scatter([max(num(r, "z"), 1e-6) for r in sel], [max(num(r, "p99"), FLOOR) for r in sel], s=4, alpha=0.3, color=colour)
+        ax.scatter([num(r, "z") for r in sel], [max(num(r, "p99"), FLOOR) for r in sel], s=4, alpha=0.3, color=colour)
         held = [r for r in points if r["set"] in ("heldout", "heldout-auto") and r["method"] == m and r["scene"] == kind]
-        ax.scatter([max(num(r, "z"), 1e-6) for r in held], [max(num(r, "p99"), FLOOR) for r in held], s=10, marker="x", color=colour, alpha=0.7)
+        ax.scatter([num(r, "z") for r in held], [max(num(r, "p99"), FLOOR) for r in held], s=10, marker="x", color=colour, alpha=0.7)
         if kind in t["tables"]:
             table = t["tables"][kind]
             zs = [z for z in table["z_upper"][:-1]]
             if zs:
-                ax.step([zs[0] / 1.33] + zs, [max(v, FLOOR) for v in table["p99"]], where="pre", color=colour, lw=1.3, label=f"{kind} (fit; x: held-out)")
+                ax.step([zs[0] / 1.155] + zs, [max(v, FLOOR) for v in table["p99"]], where="pre", color=colour, lw=1.3, label=f"{kind} (fit; x: held-out)")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("z = t^a (1+s)^b r^c (a, b, c per shape kind: auto_model.json)")
-    ax.set_ylabel("p99 error (1/255)")
+    diagonal = np.geomspace(1.5, 300, 50)
+    ax.plot(diagonal, diagonal - 1, color="0.6", lw=0.8, ls=":", label="measured = estimate")
+    ax.set_xlabel("z = 1 + the estimated p99 (CPU raster, 1/255)")
+    ax.set_ylabel("measured p99 error (1/255)")
     ax.set_title(m)
     ax.legend(fontsize=7)
 save(fig, "auto_model")
@@ -203,7 +206,7 @@ ax = axes[1]
 ratios = [num(r, "time_ratio") for r in au]
 ax.hist(ratios, bins=30)
 ax.axvline(1.15, color="k", ls="--", lw=1, label="1.15")
-ax.set_xlabel("auto's ms / cheapest swept configuration within E")
+ax.set_xlabel("auto's ms / cheapest swept configuration within E (timed in alternation)")
 ax.set_ylabel("cases")
 ax.legend()
 save(fig, "auto_heldout")

@@ -20,6 +20,8 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -200,6 +202,7 @@ struct Study {
   int frames = 7;
   std::map<std::string, facet::oracle::RayCastImage> truths;
   std::map<std::string, std::shared_ptr<const facet::Mesh>> meshes;
+  std::map<std::string, facet::AutoFeatures> featureCache;
   double rayCastMs = 0.0;
 
   std::shared_ptr<const facet::Mesh> mesh(const facet::Shape& shape) {
@@ -210,18 +213,63 @@ struct Study {
     return slot;
   }
 
-  const facet::oracle::RayCastImage& truth(const Case& c, const facet::Scene& scene) {
+  static std::string caseKey(const Case& c) {
     char key[256];
     std::snprintf(key, sizeof key, "%s|%s|%g|%g,%g,%g|%g|%d|%g,%g,%g|%g|%g|%d", c.scene.c_str(),
                   toString(c.light), c.lightDistance, c.lightDirection.x, c.lightDirection.y,
                   c.lightDirection.z, c.shininess, c.size, c.offset.x, c.offset.y, c.offset.z,
                   c.scale, c.cameraDistance, c.lectureLight ? 1 : 0);
+    return key;
+  }
+
+  // The model's features of one tessellation in one case (the same for every method).
+  const facet::AutoFeatures& features(const Case& c, const facet::Scene& scene) {
+    const std::string key = caseKey(c) + "|" + facet::tessellationText(scene.objects[0].shape);
+    auto found = featureCache.find(key);
+    if (found != featureCache.end()) return found->second;
+    return featureCache[key] = facet::measureFeatures(scene, scene.objects[0],
+                                                      *scene.objects[0].mesh, c.size, c.size);
+  }
+
+  const facet::oracle::RayCastImage& truth(const Case& c, const facet::Scene& scene) {
+    const std::string key = caseKey(c);
     auto found = truths.find(key);
     if (found != truths.end()) return found->second;
     const auto start = Clock::now();
     auto& image = truths[key] = facet::oracle::rayCast(scene, c.size, c.size);
     rayCastMs += msSince(start);
     return image;
+  }
+
+  // The median ms per frame of two configurations of one case timed in alternation (`rounds`
+  // rounds of `frames` frames each, after a warm-up of both), so that both see the same load on
+  // the machine: the held-out comparison of auto against the cheapest swept configuration.
+  std::pair<double, double> timePair(const Case& c, const facet::Shape& shapeA,
+                                     ShadingMethod methodA, const facet::Shape& shapeB,
+                                     ShadingMethod methodB, int rounds) {
+    const facet::Scene a = buildScene(c, shapeA, mesh(shapeA));
+    const facet::Scene b = buildScene(c, shapeB, mesh(shapeB));
+    facet::RenderSettings settingsA;
+    settingsA.width = settingsA.height = c.size;
+    settingsA.method = methodA;
+    facet::RenderSettings settingsB = settingsA;
+    settingsB.method = methodB;
+    renderer.renderOnly(a, settingsA);
+    renderer.renderOnly(b, settingsB);
+    std::vector<double> timesA, timesB;
+    for (int round = 0; round < rounds; ++round) {
+      for (int f = 0; f < frames; ++f) {
+        const auto start = Clock::now();
+        renderer.renderOnly(a, settingsA);
+        timesA.push_back(msSince(start));
+      }
+      for (int f = 0; f < frames; ++f) {
+        const auto start = Clock::now();
+        renderer.renderOnly(b, settingsB);
+        timesB.push_back(msSince(start));
+      }
+    }
+    return {median(timesA), median(timesB)};
   }
 
   static double peakBlue(const facet::Image& image) {
@@ -260,8 +308,7 @@ struct Study {
     }
     const facet::oracle::RayCastImage& t = truth(c, scene);
     point.error = facet::oracle::measureError(image, t, kBackground, 0);
-    point.features =
-        facet::measureFeatures(scene, scene.objects[0], *scene.objects[0].mesh, c.size, c.size);
+    point.features = features(c, scene);
     point.peakActual = peakBlue(image);
     for (std::size_t p = 0; p < t.color.size(); ++p) {
       if (t.objectId[p] == 0) point.peakTruth = std::max(point.peakTruth, t.color[p].b * 255.0);
@@ -278,7 +325,7 @@ const char* kCsvHeader =
     "tessellation,triangles,ms,gpu_ms,pipeline_ms,mean,rmse,p99,max,share_over_2,"
     "p99_r,p99_g,p99_b,interior_pixels,silhouette_pixels,coverage_mismatch,silhouette_mean,"
     "silhouette_p99,silhouette_share_over_2,normal_turn,light_turn,view_turn,spot_sharpness,"
-    "screen_radius_px,edge_px,z,peak_truth,peak_actual";
+    "screen_radius_px,edge_px,estimate,z,peak_truth,peak_actual";
 
 std::string csvRow(const Point& p) {
   char row[1024];
@@ -287,8 +334,8 @@ std::string csvRow(const Point& p) {
   std::snprintf(
       row, sizeof row,
       "%s,%s,%s,%g,%g,%d,%g,%g,%g,%s,%s,%llu,%.4f,%.4f,%.2f,%.4f,%.4f,%.2f,%.2f,%.5f,"
-      "%.2f,%.2f,%.2f,%ld,%ld,%ld,%.4f,%.2f,%.5f,%.6g,%.6g,%.6g,%g,%.2f,%.4f,%.6g,%.2f,%."
-      "0f",
+      "%.2f,%.2f,%.2f,%ld,%ld,%ld,%.4f,%.2f,%.5f,%.6g,%.6g,%.6g,%g,%.2f,%.4f,%.2f,%.6g,%.2f,"
+      "%.0f",
       p.set.c_str(), p.c.scene.c_str(), p.c.lectureLight ? "lecture" : toString(p.c.light),
       p.c.lightDistance, p.c.shininess, p.c.size, p.c.offset.x, p.c.scale, p.c.cameraDistance,
       facet::toString(p.method), facet::tessellationText(p.shape).c_str(),
@@ -296,7 +343,8 @@ std::string csvRow(const Point& p) {
       e.p99, e.max, e.shareOver2, e.channelP99[0], e.channelP99[1], e.channelP99[2],
       e.interiorPixels, e.silhouettePixels, e.coverageMismatch, e.silhouetteMean, e.silhouetteP99,
       e.silhouetteShareOver2, f.normalTurn, f.lightTurn, f.viewTurn, f.spotSharpness,
-      f.screenRadiusPx, f.edgePx, p.z, p.peakTruth, p.peakActual);
+      f.screenRadiusPx, f.edgePx, f.estimatedP99[static_cast<std::size_t>(p.method)], p.z,
+      p.peakTruth, p.peakActual);
   return row;
 }
 
@@ -376,16 +424,15 @@ facet::Image truthImage(const facet::oracle::RayCastImage& truth) {
 
 // ---- The model fit ----------------------------------------------------------------------
 
-// The error of each method as a conservative monotone step function of z = t^a (1 + s)^b r^c, per
-// shape kind (and "any" over all kinds): per bin of log10 z (8 per decade), the 95th percentile of
-// the measured p99s; then the running maximum, so that a larger z never predicts a smaller error;
-// empty bins take the next bin's value. The exponents (a, b, c) are those, from a small grid, whose
-// bins explain the data best (least squared spread of log(1 + p99) about each bin's median).
+// The error of each method as a conservative monotone step function of z = 1 + the estimate
+// (facet::AutoModel::errorIndex), per shape kind (and "any" over all kinds): per bin of log10 z
+// (16 per decade), the given quantile of the measured p99s; then the running maximum, so that a
+// larger estimate never predicts a smaller error; empty bins take the next bin's value.
 // Cost: least squares of ms on (1, triangles, covered pixels), dropping negative coefficients.
-constexpr double kBinsPerDecade = 8.0;
+constexpr double kBinsPerDecade = 16.0;
 
 facet::AutoModel::ErrorTable fitTable(const std::vector<std::pair<double, double>>& zError,
-                                      double quantile, double* spread) {
+                                      double quantile) {
   facet::AutoModel::ErrorTable table;
   if (zError.empty()) return table;
   double lowZ = 1e300, highZ = 0.0;
@@ -405,17 +452,13 @@ facet::AutoModel::ErrorTable fitTable(const std::vector<std::pair<double, double
     highest = std::max(highest, e);
   }
   std::vector<double> value(inBin.size(), -1.0);
-  double squares = 0.0;
   for (std::size_t b = 0; b < inBin.size(); ++b) {
     auto& v = inBin[b];
     if (v.empty()) continue;
     std::sort(v.begin(), v.end());
     value[b] = v[static_cast<std::size_t>(
         std::max(std::ceil(quantile * static_cast<double>(v.size())) - 1.0, 0.0))];
-    const double mid = std::log1p(v[v.size() / 2]);
-    for (double e : v) squares += (std::log1p(e) - mid) * (std::log1p(e) - mid);
   }
-  if (spread) *spread = squares;
   for (std::size_t b = inBin.size(); b-- > 0;) {
     if (value[b] < 0.0) value[b] = b + 1 < inBin.size() ? value[b + 1] : highest;
   }
@@ -437,80 +480,14 @@ facet::AutoModel fitModel(const std::vector<Point>& points, double quantile) {
   model.source = source;
   for (ShadingMethod method : kMethods) {
     auto& fitted = model.methods[static_cast<std::size_t>(method)];
-    double bestSpread = 1e300;
-    for (double a : {1.0, 1.5, 2.0, 3.0}) {
-      for (double b : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        for (double c : {0.0, 0.5, 1.0}) {
-          facet::AutoModel::Method trial;
-          trial.turnExponent = a;
-          trial.sharpnessExponent = b;
-          trial.sizeExponent = c;
-          facet::AutoModel probe;
-          probe.methods[static_cast<std::size_t>(method)] = trial;
-          std::map<std::string, std::vector<std::pair<double, double>>> byKind;
-          for (const Point& p : points) {
-            if (p.method != method) continue;
-            const double z = probe.turnIndex(method, p.features);
-            byKind[facet::toString(p.features.kind)].emplace_back(z, p.error.p99);
-            byKind["any"].emplace_back(z, p.error.p99);
-          }
-          double spread = 0.0;
-          for (auto& [kind, data] : byKind) {
-            double s = 0.0;
-            trial.tables[kind] = fitTable(data, quantile, &s);
-            if (kind != "any") spread += s;
-          }
-          if (spread < bestSpread) {
-            bestSpread = spread;
-            trial.cost = fitted.cost;
-            fitted = trial;
-          }
-        }
-      }
-    }
-    // Then each shape kind's own exponents, from the same grid, by the same criterion on its own
-    // points (the "any" table keeps the method's).
-    std::map<std::string, std::vector<const Point*>> kindPoints;
+    std::map<std::string, std::vector<std::pair<double, double>>> byKind;
     for (const Point& p : points) {
-      if (p.method == method) kindPoints[facet::toString(p.features.kind)].push_back(&p);
+      if (p.method != method) continue;
+      const double z = model.errorIndex(method, p.features);
+      byKind[facet::toString(p.features.kind)].emplace_back(z, p.error.p99);
+      byKind["any"].emplace_back(z, p.error.p99);
     }
-    for (const auto& [kind, group] : kindPoints) {
-      double bestKindSpread = 1e300;
-      for (double a : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0}) {
-        for (double b : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-          for (double c : {0.0, 0.5, 1.0, 1.5}) {
-            facet::AutoModel probe;
-            auto& m = probe.methods[static_cast<std::size_t>(method)];
-            m.turnExponent = a;
-            m.sharpnessExponent = b;
-            m.sizeExponent = c;
-            std::vector<std::pair<double, double>> data;
-            for (const Point* p : group)
-              data.emplace_back(probe.turnIndex(method, p->features), p->error.p99);
-            // How well z orders the errors, whatever its scale: sorted by z, in runs of 12
-            // points, the squared spread of log(1 + p99) about each run's median.
-            std::sort(data.begin(), data.end());
-            double spread = 0.0;
-            for (std::size_t start = 0; start < data.size(); start += 12) {
-              std::vector<double> run;
-              for (std::size_t i = start; i < std::min(start + 12, data.size()); ++i)
-                run.push_back(std::log1p(data[i].second));
-              const double mid = median(run);
-              for (double v : run) spread += (v - mid) * (v - mid);
-            }
-            if (spread < bestKindSpread) {
-              facet::AutoModel::ErrorTable table = fitTable(data, quantile, nullptr);
-              bestKindSpread = spread;
-              table.ownExponents = true;
-              table.turnExponent = a;
-              table.sharpnessExponent = b;
-              table.sizeExponent = c;
-              fitted.tables[kind] = table;
-            }
-          }
-        }
-      }
-    }
+    for (auto& [kind, data] : byKind) fitted.tables[kind] = fitTable(data, quantile);
 
     // Cost.
     std::vector<std::array<double, 3>> rows;
@@ -571,7 +548,7 @@ int run(int argc, char** argv) {
   std::optional<fs::path> modelSource, peerFile;
   bool quick = false;
   int frames = 7;
-  std::uint32_t heldoutSeed = 271828;  // the held-out draw of the published figures
+  std::uint32_t heldoutSeed = 161803;  // the held-out draw of the published figures
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string {
@@ -887,7 +864,7 @@ int run(int argc, char** argv) {
       model.betweenRungs ? "between rungs" : "rungs only", quantileUsed, marginUsed,
       100.0 * inSampleRate, calibrationRenders, msSince(studyStart) / 1000.0);
   const auto setZ = [&](std::vector<Point>& set) {
-    for (Point& p : set) p.z = model.turnIndex(p.method, p.features);
+    for (Point& p : set) p.z = model.errorIndex(p.method, p.features);
   };
   setZ(train);
   setZ(sizes);
@@ -955,7 +932,7 @@ int run(int argc, char** argv) {
   autoCsv << "scene,light,shininess,size,tolerance,auto_method,auto_tessellation,auto_predicted,"
              "auto_p99,auto_ms,cheapest_method,cheapest_tessellation,cheapest_p99,cheapest_ms,"
              "within_tolerance,time_ratio,light_distance,offset_x,offset_y,offset_z,scale,"
-             "auto_on_grid,seed\n";
+             "auto_on_grid,seed,auto_sweep_ms,cheapest_sweep_ms\n";
   for (std::size_t k = 0; k < heldoutCases.size(); ++k) {
     const Case& c = heldoutCases[k];
     const facet::Scene scene = buildScene(c, baseShape(c.scene), study.mesh(ladder(c.scene)[0]));
@@ -986,31 +963,44 @@ int run(int argc, char** argv) {
         picked = &found->second;
         ++offGrid;
       }
+      // The time ratio: the sweep picked the cheapest configuration within E; auto's choice and
+      // that one are then timed again in alternation (the same one: ratio 1 by definition).
+      double autoMs = picked->ms, cheapestMs = cheapest ? cheapest->ms : 0.0;
+      if (cheapest) {
+        const bool same = picked->method == cheapest->method &&
+                          chosenText == facet::tessellationText(cheapest->shape);
+        if (same) {
+          cheapestMs = autoMs;
+        } else {
+          std::tie(autoMs, cheapestMs) = study.timePair(c, choice.shape, choice.method,
+                                                        cheapest->shape, cheapest->method, 4);
+        }
+      }
       if (!cheapest) {
         ++infeasible;
       } else {
         ++cases;
         const bool ok = picked->error.p99 <= e;
-        const double ratio = picked->ms / cheapest->ms;
+        const double ratio = autoMs / cheapestMs;
         withinE += ok;
         withinTime += ratio <= 1.15;
         ratios.push_back(ratio);
-        autoTotal += picked->ms;
-        cheapestTotal += cheapest->ms;
+        autoTotal += autoMs;
+        cheapestTotal += cheapestMs;
       }
       char row[768];
       std::snprintf(
           row, sizeof row,
           "%s,%s,%g,%d,%g,%s,%s,%.2f,%.2f,%.4f,%s,%s,%.2f,%.4f,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
-          "%d,%u\n",
+          "%d,%u,%.4f,%.4f\n",
           c.scene.c_str(), toString(c.light), c.shininess, c.size, e,
           facet::toString(choice.method), chosenText.c_str(), choice.predictedError,
-          picked->error.p99, picked->ms, cheapest ? facet::toString(cheapest->method) : "",
+          picked->error.p99, autoMs, cheapest ? facet::toString(cheapest->method) : "",
           cheapest ? facet::tessellationText(cheapest->shape).c_str() : "",
-          cheapest ? cheapest->error.p99 : 0.0, cheapest ? cheapest->ms : 0.0,
-          cheapest ? int(picked->error.p99 <= e) : -1, cheapest ? picked->ms / cheapest->ms : 0.0,
+          cheapest ? cheapest->error.p99 : 0.0, cheapestMs,
+          cheapest ? int(picked->error.p99 <= e) : -1, cheapest ? autoMs / cheapestMs : 0.0,
           c.lightDistance, c.offset.x, c.offset.y, c.offset.z, c.scale, onGrid ? 1 : 0,
-          heldoutSeed);
+          heldoutSeed, picked->ms, cheapest ? cheapest->ms : 0.0);
       autoCsv << row;
     }
   }

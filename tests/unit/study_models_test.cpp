@@ -112,12 +112,12 @@ facet::Scene sphereScene(float shininess) {
   return scene;
 }
 
-TEST(AutoMethod, FinerTessellationTurnsLessAndTheModelPredictsLess) {
+TEST(AutoMethod, FinerTessellationTurnsLessAndIsEstimatedCloser) {
   const facet::Scene scene = sphereScene(50.0f);
   const auto ladder = facet::tessellationLadder(scene.objects[0].shape);
   ASSERT_GE(ladder.size(), 5u);
   const facet::AutoModel& model = facet::fittedAutoModel();
-  double previousTurn = 1e9, previousError = 1e9;
+  double previousTurn = 1e9, previousError = 1e9, previousEstimate = 1e9;
   for (const facet::Shape& shape : ladder) {
     const auto mesh = facet::buildMesh(shape);
     const facet::AutoFeatures f = facet::measureFeatures(scene, scene.objects[0], *mesh, 256, 256);
@@ -127,10 +127,18 @@ TEST(AutoMethod, FinerTessellationTurnsLessAndTheModelPredictsLess) {
     EXPECT_GE(f.normalTurn, 0.99 * step) << shape.segments;
     EXPECT_LE(f.normalTurn, std::sqrt(2.0) * step) << shape.segments;
     EXPECT_LT(f.normalTurn, previousTurn);
+    // The estimate falls as the mesh nears the sphere (up to a unit of 8-bit rounding), and
+    // the calibrated prediction with it.
+    const double estimate = f.estimatedP99[static_cast<std::size_t>(facet::ShadingMethod::Phong)];
+    EXPECT_LE(estimate, previousEstimate + 1.0) << shape.segments;
+    EXPECT_GT(f.estimatedInterior, 10000) << shape.segments;
     const double error = model.predictError(facet::ShadingMethod::Phong, f);
-    EXPECT_LE(error, previousError);
+    if (estimate <= previousEstimate) {
+      EXPECT_LE(error, previousError) << shape.segments;
+    }
     previousTurn = f.normalTurn;
     previousError = error;
+    previousEstimate = estimate;
   }
 }
 
@@ -165,7 +173,7 @@ TEST(AutoMethod, ABadToleranceOrModelIsRejected) {
     ASSERT_EQ(round.methods[m].tables.size(), fitted.tables.size());
     EXPECT_EQ(round.methods[m].tables.at("any").error, fitted.tables.at("any").error);
     EXPECT_EQ(round.methods[m].cost.perPixel, fitted.cost.perPixel);
-    EXPECT_EQ(round.methods[m].turnExponent, fitted.turnExponent);
+    EXPECT_EQ(round.methods[m].tables.at("any").zUpper, fitted.tables.at("any").zUpper);
   }
   EXPECT_EQ(round.zMargin, facet::fittedAutoModel().zMargin);
   std::string json = facet::toJson(facet::fittedAutoModel());

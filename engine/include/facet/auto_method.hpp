@@ -3,14 +3,17 @@
 // error within E, where the error is the 99th percentile, over the object's interior pixels, of
 // the largest per-channel difference from the true surface (the analytic ray cast), in 1/255.
 //
-// The prediction is a model fitted to the speed / accuracy study (apps/facet_study,
-// docs/STUDY.md): the error of each method is a monotone step function, per shape kind, of one
-// number z = t^a (1 + s)^b r^c, where t is how far the shading's inputs turn across one triangle
-// (radians), s the sharpness of the lighting's lobe and r the object's radius on screen in pixels
-// (AutoModel::turnIndex; a, b and c fitted per method); the cost is linear in triangles and covered
-// pixels. The fitted model is in fitted_model.inc, written by the study.
+// The prediction has two parts (docs/STUDY.md). First an estimate: the object is rasterised on
+// the CPU at the image's size and a sample of its interior pixels is shaded as flat, Gouraud and
+// Phong shade it and as the true surface (sphere, torus, plane, the teapot's Bezier patches) is
+// shaded there; the estimate is the p99 of those differences, so it reads the object's size on
+// screen, its curvature, its shininess and its lights together. Then a calibration fitted to the
+// speed / accuracy study (apps/facet_study): per method and shape kind, a monotone step function
+// from the estimate to the p99 the study measured on the device. The cost is linear in triangles
+// and covered pixels. The fitted model is in fitted_model.inc, written by the study.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -34,6 +37,10 @@ struct AutoFeatures {
   double coveredPixels = 0.0;   // pi * screenRadiusPx^2, clipped to the image
   std::uint64_t triangles = 0;
   ShapeKind kind = ShapeKind::Mesh;
+  // The estimate (see the top of this file), by ShadingMethod: p99 in 1/255 over the interior of
+  // this tessellation in this view, and how many interior pixels it saw.
+  std::array<double, 3> estimatedP99{};
+  long estimatedInterior = 0;
 };
 
 // The spot cone's edge treated as a lobe of this sharpness (a spot exponent counts as itself).
@@ -55,13 +62,11 @@ std::vector<Shape> autoTessellationCandidates(const Shape& shape);
 std::string tessellationText(const Shape& shape);
 
 struct AutoModel {
-  // Step function: error[i] applies for z <= zUpper[i] (ascending); beyond the last, the last.
+  // Step function of z = 1 + the estimate: error[i] applies for z <= zUpper[i] (ascending);
+  // beyond the last, the last.
   struct ErrorTable {
     std::vector<double> zUpper;
     std::vector<double> error;
-    // A table may have its own exponents (fitted per shape kind); else the method's apply.
-    bool ownExponents = false;
-    double turnExponent = 1.0, sharpnessExponent = 0.0, sizeExponent = 0.0;
     double lookup(double z) const;
   };
   struct Cost {
@@ -70,28 +75,21 @@ struct AutoModel {
     double perPixel = 0.0;     // ms per covered pixel
   };
   struct Method {
-    double turnExponent = 1.0;       // a
-    double sharpnessExponent = 0.5;  // b
-    double sizeExponent = 0.0;       // c
     // By shape kind name ("sphere", "torus", "plane", "teapot"); "any" for every other kind.
     std::map<std::string, ErrorTable> tables;
     Cost cost;
   };
   Method methods[3];  // indexed by ShadingMethod
-  // The calibrated margin: errors are looked up at zMargin * z (>= 1), so that a choice between
-  // the swept rungs keeps a margin below E (fitted with the tables; 1 in models without one).
+  // The calibrated margin: errors are looked up at zMargin * z (>= 1), so that a choice keeps a
+  // margin below E (fitted with the tables; 1 in models without one).
   double zMargin = 1.0;
   // Whether the choice may take tessellations between the swept rungs (fitted: the study keeps
   // whichever candidate set costs less on its training scenes at the same accuracy).
   bool betweenRungs = true;
   std::string source;  // where the model came from
 
-  // z = t^a (1 + s)^b max(r, 1)^c, with the exponents of the table for the object's kind where
-  // it has its own, else the method's. Phong interpolates the normal and the position, so t is the
-  // normal's turn and s the shininess; flat and Gouraud sample the light and view directions once
-  // per triangle or vertex too, so t adds their turns and s is the sharper of the shininess and the
-  // spot cone.
-  double turnIndex(ShadingMethod method, const AutoFeatures& features) const;
+  // z = 1 + the estimated p99 of `method` (AutoFeatures::estimatedP99).
+  double errorIndex(ShadingMethod method, const AutoFeatures& features) const;
   double predictError(ShadingMethod method, const AutoFeatures& features) const;
   double predictMs(ShadingMethod method, const AutoFeatures& features) const;
 };
@@ -112,7 +110,7 @@ struct AutoChoice {
   double predictedError = 0.0;  // in 1/255 (p99 over the interior)
   double predictedMs = 0.0;
   bool meetsTolerance = false;  // false: nothing was predicted within E; the most accurate is used
-  double turnIndex = 0.0;       // the model's z for this choice
+  double errorIndex = 0.0;      // the model's z for this choice
 };
 
 // One tessellation of an object with its features in the view.

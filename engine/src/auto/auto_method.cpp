@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_access.hpp>
 #include <nlohmann/json.hpp>
 
+#include "auto/error_estimate.hpp"
 #include "facet/errors.hpp"
 
 namespace facet {
@@ -19,7 +20,6 @@ namespace {
 
 constexpr ShadingMethod kMethods[] = {ShadingMethod::Flat, ShadingMethod::Gouraud,
                                       ShadingMethod::Phong};
-constexpr double kMinTurn = 1e-6;      // z below this is read as this (log-scale tables)
 constexpr double kFinestEdgePx = 0.5;  // finer tessellations than this on screen are not tried
 
 double percentile(std::vector<double> values, double q) {
@@ -151,6 +151,9 @@ AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mes
   f.edgePx = edge * pixelsPerUnit;
   f.coveredPixels = std::min(std::numbers::pi * f.screenRadiusPx * f.screenRadiusPx,
                              static_cast<double>(width) * static_cast<double>(height));
+  const detail::ErrorEstimate estimate = detail::estimateErrors(scene, object, mesh, width, height);
+  f.estimatedP99 = estimate.p99;
+  f.estimatedInterior = estimate.interiorPixels;
   return f;
 }
 
@@ -269,25 +272,14 @@ const AutoModel::ErrorTable* tableFor(const AutoModel::Method& m, ShapeKind kind
 
 }  // namespace
 
-double AutoModel::turnIndex(ShadingMethod method, const AutoFeatures& f) const {
-  const Method& m = methods[static_cast<std::size_t>(method)];
-  const ErrorTable* table = tableFor(m, f.kind);
-  const bool own = table && table->ownExponents;
-  const double a = own ? table->turnExponent : m.turnExponent;
-  const double b = own ? table->sharpnessExponent : m.sharpnessExponent;
-  const double c = own ? table->sizeExponent : m.sizeExponent;
-  const bool phong = method == ShadingMethod::Phong;
-  const double turn = phong ? f.normalTurn : f.normalTurn + f.lightTurn + f.viewTurn;
-  const double sharpness = phong ? f.shininess : std::max(f.shininess, f.spotSharpness);
-  return std::max(std::pow(turn, a) * std::pow(1.0 + sharpness, b) *
-                      std::pow(std::max(f.screenRadiusPx, 1.0), c),
-                  kMinTurn);
+double AutoModel::errorIndex(ShadingMethod method, const AutoFeatures& f) const {
+  return 1.0 + std::max(f.estimatedP99[static_cast<std::size_t>(method)], 0.0);
 }
 
 double AutoModel::predictError(ShadingMethod method, const AutoFeatures& features) const {
   const ErrorTable* table = tableFor(methods[static_cast<std::size_t>(method)], features.kind);
   if (!table) return 1e9;
-  return table->lookup(zMargin * turnIndex(method, features));
+  return table->lookup(zMargin * errorIndex(method, features));
 }
 
 double AutoModel::predictMs(ShadingMethod method, const AutoFeatures& features) const {
@@ -321,9 +313,6 @@ AutoModel parseAutoModel(const std::string& text, const std::string& source) {
       field = "methods." + name;
       const nlohmann::json& m = json.at("methods").at(name);
       AutoModel::Method& out = model.methods[static_cast<std::size_t>(method)];
-      out.turnExponent = m.at("turn_exponent").get<double>();
-      out.sharpnessExponent = m.at("sharpness_exponent").get<double>();
-      out.sizeExponent = m.at("size_exponent").get<double>();
       out.cost.base = m.at("cost").at("base").get<double>();
       out.cost.perTriangle = m.at("cost").at("per_triangle").get<double>();
       out.cost.perPixel = m.at("cost").at("per_pixel").get<double>();
@@ -332,12 +321,6 @@ AutoModel parseAutoModel(const std::string& text, const std::string& source) {
         AutoModel::ErrorTable table;
         table.zUpper = t.at("z_upper").get<std::vector<double>>();
         table.error = t.at("p99").get<std::vector<double>>();
-        if (t.contains("turn_exponent")) {
-          table.ownExponents = true;
-          table.turnExponent = t.at("turn_exponent").get<double>();
-          table.sharpnessExponent = t.at("sharpness_exponent").get<double>();
-          table.sizeExponent = t.at("size_exponent").get<double>();
-        }
         if (table.zUpper.size() != table.error.size() || table.error.empty() ||
             !std::is_sorted(table.zUpper.begin(), table.zUpper.end())) {
           throw InputError(source, field + ".z_upper",
@@ -365,19 +348,11 @@ std::string toJson(const AutoModel& model) {
   for (ShadingMethod method : kMethods) {
     const AutoModel::Method& m = model.methods[static_cast<std::size_t>(method)];
     nlohmann::ordered_json out;
-    out["turn_exponent"] = m.turnExponent;
-    out["sharpness_exponent"] = m.sharpnessExponent;
-    out["size_exponent"] = m.sizeExponent;
     out["cost"] = {{"base", m.cost.base},
                    {"per_triangle", m.cost.perTriangle},
                    {"per_pixel", m.cost.perPixel}};
     for (const auto& [kind, table] : m.tables) {
       out["tables"][kind] = {{"z_upper", table.zUpper}, {"p99", table.error}};
-      if (table.ownExponents) {
-        out["tables"][kind]["turn_exponent"] = table.turnExponent;
-        out["tables"][kind]["sharpness_exponent"] = table.sharpnessExponent;
-        out["tables"][kind]["size_exponent"] = table.sizeExponent;
-      }
     }
     json["methods"][toString(method)] = out;
   }
@@ -397,7 +372,10 @@ AutoCandidate measureCandidate(const Scene& scene, const Object& object, const S
                                std::shared_ptr<const Mesh> mesh, int width, int height,
                                const Mesh* finest) {
   AutoCandidate c{shape, std::move(mesh), {}, false};
-  c.features = measureFeatures(scene, object, *c.mesh, width, height, finest);
+  Object candidate = object;  // the estimate reads the tessellation from the shape
+  candidate.shape = shape;
+  candidate.mesh = c.mesh;
+  c.features = measureFeatures(scene, candidate, *c.mesh, width, height, finest);
   return c;
 }
 
@@ -456,7 +434,7 @@ AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& can
                    model.predictError(method, candidate.features),
                    model.predictMs(method, candidate.features),
                    false,
-                   model.turnIndex(method, candidate.features)};
+                   model.errorIndex(method, candidate.features)};
       if (c.predictedError <= tolerance && (!haveBest || c.predictedMs < best.predictedMs)) {
         best = c;
         best.meetsTolerance = true;
@@ -532,7 +510,7 @@ std::string describeChoice(const Scene& scene, const AutoChoice& choice, double 
                 name.c_str(), toString(choice.method), tessellationText(choice.shape).c_str(),
                 static_cast<unsigned long long>(choice.features.triangles), choice.predictedError,
                 choice.meetsTolerance ? "<=" : "> (nothing predicted within; the most accurate)",
-                tolerance, choice.turnIndex, choice.predictedMs);
+                tolerance, choice.errorIndex, choice.predictedMs);
   return line;
 }
 

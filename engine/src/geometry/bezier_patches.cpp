@@ -11,6 +11,7 @@
 
 #include "facet/errors.hpp"
 #include "facet/mesh.hpp"
+#include "geometry/bezier_eval.hpp"
 #include "geometry/shape_limits.hpp"
 
 namespace facet {
@@ -142,7 +143,37 @@ glm::dvec3 unitNormal(const std::array<glm::dvec3, 16>& patch, double u, double 
   return glm::dvec3(0.0);  // a patch collapsed to a curve or a point: no normal anywhere
 }
 
+// (x, y, z) -> (x, z, -y): a rotation of -90 degrees about X (determinant +1), so the winding
+// and the handedness are kept while Z-up becomes Y-up.
+void toYUp(std::array<glm::dvec3, 16>& patch) {
+  for (glm::dvec3& c : patch) c = glm::dvec3(c.x, c.z, -c.y);
+}
+
+// "Zero" for the cross product, relative to the patch's size (the cross product of two
+// derivatives scales with its square).
+double degenerateLengthOf(const std::array<glm::dvec3, 16>& patch) {
+  glm::dvec3 low = patch[0], high = patch[0];
+  for (const glm::dvec3& c : patch) {
+    low = glm::min(low, c);
+    high = glm::max(high, c);
+  }
+  const double extent = glm::length(high - low);
+  return 1e-10 * extent * extent;
+}
+
 }  // namespace
+
+namespace geometry {
+
+BezierSample evaluateBezierPatch(const BezierPatchSet& patches, std::size_t index, double u,
+                                 double v, bool zUpToYUp) {
+  std::array<glm::dvec3, 16> patch = patches.patches.at(index);
+  if (zUpToYUp) toYUp(patch);
+  const SurfacePoint point = evaluate(patch, u, v);
+  return {point.position, point.du, point.dv, unitNormal(patch, u, v, degenerateLengthOf(patch))};
+}
+
+}  // namespace geometry
 
 BezierPatchSet parseBezierPatches(const std::string& text, const std::string& source) {
   LineReader reader(text, source);
@@ -197,20 +228,8 @@ Mesh tessellateBezierPatches(const BezierPatchSet& patches, int level, bool zUpT
   mesh.indices.reserve(patches.patches.size() * static_cast<std::size_t>(level * level * 6));
 
   for (std::array<glm::dvec3, 16> patch : patches.patches) {
-    if (zUpToYUp) {
-      // (x, y, z) -> (x, z, -y): a rotation of -90 degrees about X (determinant +1), so the
-      // winding and the handedness are kept while Z-up becomes Y-up.
-      for (glm::dvec3& c : patch) c = glm::dvec3(c.x, c.z, -c.y);
-    }
-    // "Zero" for the cross product, relative to the patch's size (the cross product of two
-    // derivatives scales with its square).
-    glm::dvec3 low = patch[0], high = patch[0];
-    for (const glm::dvec3& c : patch) {
-      low = glm::min(low, c);
-      high = glm::max(high, c);
-    }
-    const double extent = glm::length(high - low);
-    const double degenerateLength = 1e-10 * extent * extent;
+    if (zUpToYUp) toYUp(patch);
+    const double degenerateLength = degenerateLengthOf(patch);
 
     const auto base = static_cast<std::uint32_t>(mesh.positions.size());
     for (int i = 0; i <= level; ++i) {
