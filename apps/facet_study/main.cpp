@@ -972,8 +972,8 @@ int run(int argc, char** argv) {
         if (same) {
           cheapestMs = autoMs;
         } else {
-          std::tie(autoMs, cheapestMs) = study.timePair(c, choice.shape, choice.method,
-                                                        cheapest->shape, cheapest->method, 4);
+          std::tie(autoMs, cheapestMs) =
+              study.timePair(c, choice.shape, choice.method, cheapest->shape, cheapest->method, 4);
         }
       }
       if (!cheapest) {
@@ -999,8 +999,8 @@ int run(int argc, char** argv) {
           cheapest ? facet::tessellationText(cheapest->shape).c_str() : "",
           cheapest ? cheapest->error.p99 : 0.0, cheapestMs,
           cheapest ? int(picked->error.p99 <= e) : -1, cheapest ? autoMs / cheapestMs : 0.0,
-          c.lightDistance, c.offset.x, c.offset.y, c.offset.z, c.scale, onGrid ? 1 : 0,
-          heldoutSeed, picked->ms, cheapest ? cheapest->ms : 0.0);
+          c.lightDistance, c.offset.x, c.offset.y, c.offset.z, c.scale, onGrid ? 1 : 0, heldoutSeed,
+          picked->ms, cheapest ? cheapest->ms : 0.0);
       autoCsv << row;
     }
   }

@@ -4,6 +4,7 @@
 // slowly), and the automatic choice keeps its tolerance on scenes the model was not fitted to.
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -37,6 +38,19 @@ double peakBlue(const oracle::RayCastImage& truth) {
 }
 
 using KnownFailures = GpuTest;
+
+// The teapot at `level`, scaled by 0.45 and lowered by `drop`, in the lecture's material.
+Object teapotObject(int level, float drop, float shininess) {
+  Object teapot;
+  teapot.name = "teapot";
+  teapot.shape.kind = ShapeKind::Teapot;
+  teapot.shape.level = level;
+  teapot.mesh = buildMesh(teapot.shape);
+  teapot.model = glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, drop, 0.0f}), glm::vec3(0.45f));
+  teapot.material = lectureMaterial();
+  teapot.material.shininess = shininess;
+  return teapot;
+}
 
 // A 12-segment sphere under the lecture's light, shininess 100: the highlight falls between
 // vertices, so Gouraud interpolates it away; Phong keeps it.
@@ -148,6 +162,71 @@ TEST_F(KnownFailures, PhongAndGouraudConvergeToTheTruthGouraudMoreSlowly) {
 
 // The automatic choice on small scenes unlike the study's (other placements, sizes, shininess and
 // lights): the measured p99 of what it chose stays within the tolerance.
+// The automatic choice's estimate (a CPU raster of the object against its true surface) follows
+// the device image's measured error against the oracle's ray cast: within 2/255 + 25% wherever
+// the measured p99 is up to 30/255 (the range the tolerances live in), and large where it is
+// large. Scenes and views unlike the study's; every method; sphere, torus and teapot.
+TEST_F(KnownFailures, TheAutomaticChoicesEstimateFollowsTheMeasuredError) {
+  struct Case {
+    Scene scene;
+    const char* what;
+  };
+  std::vector<Case> cases;
+  for (int segments : {16, 32, 64}) {
+    Scene s = lectureSphereScene(segments);
+    s.objects[0].model = glm::translate(glm::mat4(1.0f), glm::vec3(-0.2f, 0.15f, 0.3f));
+    s.objects[0].material.shininess = 40.0f;
+    cases.push_back({s, "sphere"});
+  }
+  for (int minor : {12, 24, 48}) {
+    Scene s;
+    s.camera.position = {0.5f, 2.0f, 3.0f};
+    s.lights.push_back(pointLight({-1.5f, 2.5f, 1.5f}));
+    Object torus;
+    torus.shape.kind = ShapeKind::Torus;
+    torus.shape.minorRadius = 0.3f;
+    torus.shape.minorSegments = minor;
+    torus.shape.majorSegments = 2 * minor;
+    torus.mesh = buildMesh(torus.shape);
+    torus.material = lectureMaterial();
+    torus.material.shininess = 25.0f;
+    s.objects.push_back(torus);
+    cases.push_back({s, "torus"});
+  }
+  for (int level : {6, 12}) {
+    Scene s;
+    s.camera.position = {-1.0f, 1.2f, 3.5f};
+    s.lights.push_back(directionalLight({0.3f, 1.0f, 0.8f}));
+    s.objects.push_back(teapotObject(level, -0.5f, 60.0f));
+    cases.push_back({s, "teapot"});
+  }
+  const int size = 128;
+  int compared = 0;
+  for (Case& c : cases) {
+    c.scene.background = kNoBackground;
+    const auto truth = oracle::rayCast(c.scene, size, size);
+    const AutoFeatures f =
+        measureFeatures(c.scene, c.scene.objects[0], *c.scene.objects[0].mesh, size, size);
+    EXPECT_GT(f.estimatedInterior, 2000) << c.what;
+    for (ShadingMethod method :
+         {ShadingMethod::Flat, ShadingMethod::Gouraud, ShadingMethod::Phong}) {
+      const double measured =
+          oracle::measureError(render(c.scene, size, size, method), truth, kNoBackground).p99;
+      const double estimate = f.estimatedP99[static_cast<std::size_t>(method)];
+      const std::string what = std::string(c.what) + " " +
+                               tessellationText(c.scene.objects[0].shape) + " " + toString(method);
+      if (measured <= 30.0) {
+        EXPECT_LE(std::abs(estimate - measured), 2.0 + 0.25 * measured)
+            << what << ": measured " << measured << ", estimated " << estimate;
+        ++compared;
+      } else {
+        EXPECT_GT(estimate, 20.0) << what << ": measured " << measured;
+      }
+    }
+  }
+  EXPECT_GE(compared, 12);
+}
+
 TEST_F(KnownFailures, AutomaticChoiceKeepsItsToleranceOnHeldOutScenes) {
   std::vector<Scene> scenes;
   {
@@ -187,15 +266,7 @@ TEST_F(KnownFailures, AutomaticChoiceKeepsItsToleranceOnHeldOutScenes) {
     Scene s;
     s.camera.position = {1.0f, 1.5f, 4.0f};
     s.lights.push_back(pointLight({3.0f, 3.0f, 3.0f}));
-    Object teapot;
-    teapot.name = "teapot";
-    teapot.shape.kind = ShapeKind::Teapot;
-    teapot.mesh = buildMesh(teapot.shape);
-    teapot.model =
-        glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, -0.6f, 0.0f}), glm::vec3(0.45f));
-    teapot.material = lectureMaterial();
-    teapot.material.shininess = 15.0f;
-    s.objects.push_back(teapot);
+    s.objects.push_back(teapotObject(8, -0.6f, 15.0f));
     scenes.push_back(s);
   }
   const int size = 96;

@@ -25,7 +25,9 @@
 
 namespace facet {
 
-// What the model reads about one object in one view.
+// One object in one view. The model reads the estimate, the triangles and the covered pixels;
+// the turns, the sharpness and the sizes describe the configuration (the study records them, and
+// the shininess is where the highlight shows).
 struct AutoFeatures {
   double normalTurn = 0.0;  // radians the surface normal turns along one mesh edge (p99)
   double lightTurn = 0.0;   // radians the direction to the nearest point light turns along one edge

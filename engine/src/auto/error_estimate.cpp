@@ -41,7 +41,9 @@ double definedPow(double x, double e) {
   return x > 0.0 ? std::pow(std::min(x, 1.0), e) : 0.0;
 }
 
-glm::dvec3 rgb(const glm::vec4& v) { return glm::dvec3(v.r, v.g, v.b); }
+glm::dvec3 rgb(const glm::vec4& v) {
+  return glm::dvec3(v.r, v.g, v.b);
+}
 
 // The shading equation of SHADING_MODEL.md, as lighting.glsl's shade() evaluates it, in double.
 class Shading {
@@ -51,8 +53,8 @@ class Shading {
       const EyeSpaceLight eye = toEyeSpace(scene, light);
       EyeLight l;
       l.kind = light.directional() ? Kind::Directional : light.spot() ? Kind::Spot : Kind::Point;
-      l.position = light.directional() ? glm::normalize(glm::dvec3(eye.position))
-                                       : glm::dvec3(eye.position);
+      l.position =
+          light.directional() ? glm::normalize(glm::dvec3(eye.position)) : glm::dvec3(eye.position);
       l.ambient = rgb(light.ambient);
       l.diffuse = rgb(light.diffuse);
       l.specular = rgb(light.specular);
@@ -129,7 +131,9 @@ class Shading {
   std::vector<EyeLight> lights_;
 };
 
-int quantise(double value) { return static_cast<int>(std::lround(value * 255.0)); }
+int quantise(double value) {
+  return static_cast<int>(std::lround(value * 255.0));
+}
 
 double difference(const glm::dvec3& a, const glm::dvec3& b) {
   return std::max({std::abs(quantise(a.r) - quantise(b.r)), std::abs(quantise(a.g) - quantise(b.g)),
@@ -225,8 +229,8 @@ struct TrueSurface {
         // Newton's method on patch(u, v) = p + s ray.
         double s = 0.0;
         for (int iteration = 0; iteration < 6; ++iteration) {
-          const geometry::BezierSample at = geometry::evaluateBezierPatch(
-              utahTeapotPatches(), patch, u, v, /*zUpToYUp=*/true);
+          const geometry::BezierSample at =
+              geometry::evaluateBezierPatch(utahTeapotPatches(), patch, u, v, /*zUpToYUp=*/true);
           const glm::dvec3 residual = at.position - (p + s * ray);
           const glm::dmat3 jacobian(at.du, at.dv, -ray);
           if (std::abs(glm::determinant(jacobian)) < 1e-14) break;
@@ -373,11 +377,12 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
     const glm::dvec3 b = weights(h);
     return b[0] * attribute[corner[0]] + b[1] * attribute[corner[1]] + b[2] * attribute[corner[2]];
   };
+  // Filled on first use: a sample of a large object reads a fraction of its pixels.
   std::vector<glm::vec3> hitPosition(hits.size()), hitNormal(hits.size());
-  std::vector<std::size_t> covered;
-  for (std::size_t p = 0; p < hits.size(); ++p) {
-    if (hits[p].triangle < 0) continue;
-    covered.push_back(p);
+  std::vector<std::uint8_t> hitReady(hits.size(), 0);
+  const auto prepare = [&](std::size_t p) {
+    if (hitReady[p]) return;
+    hitReady[p] = 1;
     hitPosition[p] = glm::vec3(at(eyePosition, hits[p]));
     glm::dvec3 n = at(eyeNormal, hits[p]);
     if (glm::dot(n, n) < kZeroLength2) {
@@ -386,15 +391,18 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
                      eyePosition[corner[2]] - eyePosition[corner[0]]);
     }
     hitNormal[p] = glm::dot(n, n) > 0.0 ? glm::vec3(glm::normalize(n)) : glm::vec3(0.0f);
+  };
+  std::vector<std::size_t> covered;
+  for (std::size_t p = 0; p < hits.size(); ++p) {
+    if (hits[p].triangle >= 0) covered.push_back(p);
   }
   if (covered.empty()) return out;
 
   // A regular sample of the covered pixels (every stride-th in row order), kept where it is
   // interior: its 5x5 neighbourhood (inside the image) is covered, and every chord to a neighbour
   // lies near both tangent planes, as the oracle's interior test asks of the true surface.
-  const std::size_t stride =
-      (covered.size() + static_cast<std::size_t>(kMaxShadedPixels) - 1) /
-      static_cast<std::size_t>(kMaxShadedPixels);
+  const std::size_t stride = (covered.size() + static_cast<std::size_t>(kMaxShadedPixels) - 1) /
+                             static_cast<std::size_t>(kMaxShadedPixels);
   std::vector<std::size_t> interior;
   for (std::size_t i = 0; i < covered.size(); i += stride) {
     const std::size_t p = covered[i];
@@ -410,6 +418,8 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
           break;
         }
         const std::size_t q = pixel(nx, ny);
+        prepare(p);
+        prepare(q);
         const glm::vec3 chord = hitPosition[q] - hitPosition[p];
         const float length = glm::length(chord);
         inside = std::abs(glm::dot(chord, hitNormal[p])) <= kMaxChordSine * length &&
@@ -457,7 +467,8 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
       truth = shading.shade(glm::dvec3(modelView * glm::dvec4(position, 1.0)),
                             sign * (normalMatrix * normal), material);
     }
-    errors[static_cast<std::size_t>(ShadingMethod::Flat)].push_back(difference(flatColour[t], truth));
+    errors[static_cast<std::size_t>(ShadingMethod::Flat)].push_back(
+        difference(flatColour[t], truth));
     errors[static_cast<std::size_t>(ShadingMethod::Gouraud)].push_back(difference(gouraud, truth));
     errors[static_cast<std::size_t>(ShadingMethod::Phong)].push_back(difference(phong, truth));
   }
