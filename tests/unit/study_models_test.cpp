@@ -142,6 +142,37 @@ TEST(AutoMethod, FinerTessellationTurnsLessAndIsEstimatedCloser) {
   }
 }
 
+// A plane that runs on behind the camera: its two triangles cross the near plane, and are clipped
+// as the device clips them, not dropped. Under a near point light Gouraud's two triangles miss the
+// pool of light Phong keeps. An image far larger than the raster is estimated at a capped size.
+TEST(AutoMethod, TheEstimateClipsAtTheNearPlaneAndCapsItsRaster) {
+  facet::Scene scene;
+  scene.camera.position = {0.0f, 0.6f, 0.0f};
+  scene.camera.target = {0.0f, 0.2f, -3.0f};
+  facet::Light light;
+  light.position = {0.0f, 0.8f, -2.5f, 1.0f};
+  scene.lights.push_back(light);
+  facet::Object plane;
+  plane.shape.kind = facet::ShapeKind::Plane;
+  plane.shape.size = 20.0f;
+  plane.shape.divisions = 1;
+  plane.mesh = facet::buildMesh(plane.shape);
+  plane.material.specular = {1.0f, 1.0f, 1.0f, 1.0f};
+  plane.material.shininess = 20.0f;
+  scene.objects.push_back(plane);
+  const facet::AutoFeatures f =
+      facet::measureFeatures(scene, scene.objects[0], *scene.objects[0].mesh, 160, 160);
+  EXPECT_GT(f.estimatedInterior, 5000);
+  EXPECT_GT(f.estimatedP99[static_cast<std::size_t>(facet::ShadingMethod::Gouraud)], 20.0);
+  EXPECT_LE(f.estimatedP99[static_cast<std::size_t>(facet::ShadingMethod::Phong)], 1.0);
+
+  const facet::AutoFeatures huge =
+      facet::measureFeatures(scene, scene.objects[0], *scene.objects[0].mesh, 16384, 16384);
+  EXPECT_GT(huge.estimatedInterior, 5000);
+  EXPECT_LE(huge.estimatedInterior, 1L << 20);
+  EXPECT_GT(huge.estimatedP99[static_cast<std::size_t>(facet::ShadingMethod::Gouraud)], 20.0);
+}
+
 TEST(AutoMethod, ChoosesOncePerObjectAndSaysWhat) {
   facet::Scene scene = sphereScene(80.0f);
   const auto choices = facet::chooseAutomatically(scene, 128, 128, 6.0);

@@ -267,6 +267,13 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
   ErrorEstimate out;
   const std::size_t vertices = mesh.positions.size();
   if (mesh.indices.size() < 3 || width <= 0 || height <= 0 || vertices == 0) return out;
+  const double pixels = static_cast<double>(width) * static_cast<double>(height);
+  if (pixels > static_cast<double>(kMaxRasterPixels)) {
+    const double scale = std::sqrt(static_cast<double>(kMaxRasterPixels) / pixels);
+    return estimateErrors(scene, object, mesh,
+                          std::max(1, static_cast<int>(static_cast<double>(width) * scale)),
+                          std::max(1, static_cast<int>(static_cast<double>(height) * scale)));
+  }
   const glm::dmat4 modelView = glm::dmat4(scene.camera.view()) * glm::dmat4(object.model);
   const glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(modelView));
   const glm::dmat4 projection(
@@ -289,43 +296,33 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
         object.twoSided ? shading.shade(eyePosition[v], -eyeNormal[v], back) : gouraudFront[v];
   }
 
-  // Screen positions of the vertices; a triangle with a corner beyond the near or far plane is
-  // left out (the estimate covers what is in view).
-  std::vector<glm::dvec3> screen(vertices);  // x, y in pixels; z: depth
-  std::vector<double> invW(vertices, 0.0);
-  double lowX = width, lowY = height, highX = 0.0, highY = 0.0;
-  for (std::size_t v = 0; v < vertices; ++v) {
-    const glm::dvec4& q = clip[v];
-    if (!(q.w > 0.0) || q.z < 0.0 || q.z > q.w) continue;
-    invW[v] = 1.0 / q.w;
-    screen[v] = glm::dvec3((q.x * invW[v] * 0.5 + 0.5) * width,
-                           (q.y * invW[v] * 0.5 + 0.5) * height, q.z * invW[v]);
-    lowX = std::min(lowX, screen[v].x);
-    lowY = std::min(lowY, screen[v].y);
-    highX = std::max(highX, screen[v].x);
-    highY = std::max(highY, screen[v].y);
-  }
-  // The raster covers the object's screen box only (clipped to the image).
-  const int wx0 = std::max(0, static_cast<int>(std::floor(lowX)));
-  const int wy0 = std::max(0, static_cast<int>(std::floor(lowY)));
-  const int wx1 = std::min(width, static_cast<int>(std::ceil(highX)) + 1);
-  const int wy1 = std::min(height, static_cast<int>(std::ceil(highY)) + 1);
-  if (wx1 <= wx0 || wy1 <= wy0) return out;
-  const int windowWidth = wx1 - wx0, windowHeight = wy1 - wy0;
-  const auto pixel = [&](int x, int y) {
-    return static_cast<std::size_t>(y - wy0) * static_cast<std::size_t>(windowWidth) +
-           static_cast<std::size_t>(x - wx0);
+  // Clip each triangle to the near and far planes (0 <= z <= w, Vulkan's depth range) and keep its
+  // pieces in screen space. A piece's corners carry their weights in the whole triangle, which are
+  // interpolated perspective-correct per pixel.
+  struct Corner {
+    glm::dvec3 screen;  // x, y in pixels; z: depth
+    double invW = 0.0;
+    glm::dvec3 weights;
   };
-
-  // Rasterise: pixel centres, perspective-correct barycentrics, nearest depth wins.
+  struct Piece {
+    std::uint32_t triangle = 0;
+    Corner corner[3];
+  };
+  struct ClipVertex {
+    glm::dvec4 clip;
+    glm::dvec3 weights;
+  };
+  const auto toPixel = [](double value, int limit) {  // bounded before the cast
+    return static_cast<int>(std::clamp(value, -1.0, static_cast<double>(limit) + 1.0));
+  };
   const std::size_t triangles = mesh.indices.size() / 3;
   std::vector<std::uint8_t> backFacing(triangles, 0);
-  std::vector<Hit> hits(static_cast<std::size_t>(windowWidth) *
-                        static_cast<std::size_t>(windowHeight));
+  std::vector<Piece> pieces;
+  pieces.reserve(triangles);
+  double lowX = width, lowY = height, highX = 0.0, highY = 0.0;
   for (std::size_t t = 0; t < triangles; ++t) {
     const std::uint32_t* corner = &mesh.indices[3 * t];
     if (corner[0] >= vertices || corner[1] >= vertices || corner[2] >= vertices) continue;
-    if (invW[corner[0]] == 0.0 || invW[corner[1]] == 0.0 || invW[corner[2]] == 0.0) continue;
     const glm::dvec3 &a = eyePosition[corner[0]], &b = eyePosition[corner[1]],
                      &c = eyePosition[corner[2]];
     const glm::dvec3 faceNormal = glm::cross(b - a, c - a);
@@ -334,36 +331,103 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
     backFacing[t] = isBack ? 1 : 0;
     if ((object.cull == CullMode::Back && isBack) || (object.cull == CullMode::Front && !isBack))
       continue;
-    const glm::dvec3 s[3] = {screen[corner[0]], screen[corner[1]], screen[corner[2]]};
-    const double w[3] = {invW[corner[0]], invW[corner[1]], invW[corner[2]]};
-    const double area =
-        (s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[2].x - s[0].x) * (s[1].y - s[0].y);
-    if (std::abs(area) < 1e-12) continue;
-    const int x0 = std::max(wx0, static_cast<int>(std::floor(std::min({s[0].x, s[1].x, s[2].x}))));
-    const int x1 =
-        std::min(wx1 - 1, static_cast<int>(std::ceil(std::max({s[0].x, s[1].x, s[2].x}))));
-    const int y0 = std::max(wy0, static_cast<int>(std::floor(std::min({s[0].y, s[1].y, s[2].y}))));
-    const int y1 =
-        std::min(wy1 - 1, static_cast<int>(std::ceil(std::max({s[0].y, s[1].y, s[2].y}))));
+    // Sutherland-Hodgman against z >= 0, then w - z >= 0: at most 5 corners.
+    ClipVertex polygon[8], clipped[8];
+    int count = 3;
+    for (int k = 0; k < 3; ++k) {
+      polygon[k] = {clip[corner[k]], glm::dvec3(0.0)};
+      polygon[k].weights[k] = 1.0;
+    }
+    for (int plane = 0; plane < 2 && count >= 3; ++plane) {
+      const auto distance = [plane](const ClipVertex& v) {
+        return plane == 0 ? v.clip.z : v.clip.w - v.clip.z;
+      };
+      int kept = 0;
+      for (int k = 0; k < count; ++k) {
+        const ClipVertex& from = polygon[k];
+        const ClipVertex& to = polygon[(k + 1) % count];
+        const double dFrom = distance(from), dTo = distance(to);
+        if (dFrom >= 0.0) clipped[kept++] = from;
+        if ((dFrom >= 0.0) != (dTo >= 0.0)) {
+          const double f = dFrom / (dFrom - dTo);
+          clipped[kept++] = {from.clip + f * (to.clip - from.clip),
+                             from.weights + f * (to.weights - from.weights)};
+        }
+      }
+      count = kept;
+      std::copy(clipped, clipped + count, polygon);
+    }
+    if (count < 3) continue;
+    Corner corners[8];
+    bool usable = true;
+    for (int k = 0; k < count && usable; ++k) {
+      const glm::dvec4& q = polygon[k].clip;
+      usable = q.w > 0.0 && std::isfinite(q.x) && std::isfinite(q.y);
+      if (!usable) break;
+      const double invW = 1.0 / q.w;
+      corners[k] = {glm::dvec3((q.x * invW * 0.5 + 0.5) * width, (q.y * invW * 0.5 + 0.5) * height,
+                               q.z * invW),
+                    invW, polygon[k].weights};
+      lowX = std::min(lowX, corners[k].screen.x);
+      lowY = std::min(lowY, corners[k].screen.y);
+      highX = std::max(highX, corners[k].screen.x);
+      highY = std::max(highY, corners[k].screen.y);
+    }
+    if (!usable) continue;
+    for (int k = 1; k + 1 < count; ++k) {
+      pieces.push_back({static_cast<std::uint32_t>(t), {corners[0], corners[k], corners[k + 1]}});
+    }
+  }
+  // The raster covers the object's screen box only (clipped to the image).
+  const int wx0 = std::max(0, toPixel(std::floor(lowX), width));
+  const int wy0 = std::max(0, toPixel(std::floor(lowY), height));
+  const int wx1 = std::min(width, toPixel(std::ceil(highX), width) + 1);
+  const int wy1 = std::min(height, toPixel(std::ceil(highY), height) + 1);
+  if (pieces.empty() || wx1 <= wx0 || wy1 <= wy0) return out;
+  const int windowWidth = wx1 - wx0, windowHeight = wy1 - wy0;
+  const auto pixel = [&](int x, int y) {
+    return static_cast<std::size_t>(y - wy0) * static_cast<std::size_t>(windowWidth) +
+           static_cast<std::size_t>(x - wx0);
+  };
+
+  // Rasterise: pixel centres, perspective-correct weights, nearest depth wins.
+  std::vector<Hit> hits(static_cast<std::size_t>(windowWidth) *
+                        static_cast<std::size_t>(windowHeight));
+  for (const Piece& piece : pieces) {
+    const Corner* c = piece.corner;
+    const double area = (c[1].screen.x - c[0].screen.x) * (c[2].screen.y - c[0].screen.y) -
+                        (c[2].screen.x - c[0].screen.x) * (c[1].screen.y - c[0].screen.y);
+    if (!(std::abs(area) >= 1e-12)) continue;
+    const int x0 = std::max(
+        wx0, toPixel(std::floor(std::min({c[0].screen.x, c[1].screen.x, c[2].screen.x})), width));
+    const int x1 = std::min(
+        wx1 - 1,
+        toPixel(std::ceil(std::max({c[0].screen.x, c[1].screen.x, c[2].screen.x})), width));
+    const int y0 = std::max(
+        wy0, toPixel(std::floor(std::min({c[0].screen.y, c[1].screen.y, c[2].screen.y})), height));
+    const int y1 = std::min(
+        wy1 - 1,
+        toPixel(std::ceil(std::max({c[0].screen.y, c[1].screen.y, c[2].screen.y})), height));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const glm::dvec2 p(x + 0.5, y + 0.5);
         double l[3];
         for (int k = 0; k < 3; ++k) {
-          const glm::dvec3& e0 = s[(k + 1) % 3];
-          const glm::dvec3& e1 = s[(k + 2) % 3];
+          const glm::dvec3& e0 = c[(k + 1) % 3].screen;
+          const glm::dvec3& e1 = c[(k + 2) % 3].screen;
           l[k] = ((e1.x - e0.x) * (p.y - e0.y) - (p.x - e0.x) * (e1.y - e0.y)) / area;
         }
         if (l[0] < 0.0 || l[1] < 0.0 || l[2] < 0.0) continue;
-        const double depth = l[0] * s[0].z + l[1] * s[1].z + l[2] * s[2].z;
+        const double depth = l[0] * c[0].screen.z + l[1] * c[1].screen.z + l[2] * c[2].screen.z;
         Hit& hit = hits[pixel(x, y)];
         if (!(depth < static_cast<double>(hit.depth))) continue;
-        const double w0 = l[0] * w[0], w1 = l[1] * w[1], w2 = l[2] * w[2];
-        const double sum = w0 + w1 + w2;
+        const double w0 = l[0] * c[0].invW, w1 = l[1] * c[1].invW, w2 = l[2] * c[2].invW;
+        const glm::dvec3 weights =
+            (w0 * c[0].weights + w1 * c[1].weights + w2 * c[2].weights) / (w0 + w1 + w2);
         hit.depth = static_cast<float>(depth);
-        hit.triangle = static_cast<std::int32_t>(t);
-        hit.b1 = static_cast<float>(w1 / sum);
-        hit.b2 = static_cast<float>(w2 / sum);
+        hit.triangle = static_cast<std::int32_t>(piece.triangle);
+        hit.b1 = static_cast<float>(weights[1]);
+        hit.b2 = static_cast<float>(weights[2]);
       }
     }
   }

@@ -23,10 +23,17 @@ struct ErrorEstimate {
 // Cap on the covered pixels tested and shaded per estimate; where the object covers more, every
 // n-th covered pixel in row order is.
 inline constexpr long kMaxShadedPixels = 24000;
+// Cap on the raster (about 1024 x 1024): a larger image is estimated at the largest size of the
+// same shape under the cap. The error away from the outline hardly depends on the image's size
+// (the study's sizes are 128 to 512), and the raster's memory stays under ~50 MB.
+inline constexpr long kMaxRasterPixels = 1L << 20;
 
 // `mesh` is a tessellation of `object.shape` (the object's own mesh is not read). Where the
 // shape has no true surface of its own (a cube, a mesh from a file), the truth is the mesh with
-// its vertex normals shaded per pixel, so Phong's estimate is 0 there.
+// its vertex normals shaded per pixel, so Phong's estimate is 0 there. The object is estimated
+// alone: other objects do not hide it, and a translucent one is scored as if opaque. Triangles
+// are clipped to the near and far planes as the device clips them; an object out of view gets
+// zero everywhere (nothing of it is seen, so any method is as good).
 ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mesh& mesh, int width,
                              int height);
 
