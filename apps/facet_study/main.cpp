@@ -661,7 +661,8 @@ int run(int argc, char** argv) {
     }
   }
 
-  // 1. Training sweep: 4 scenes x 4 light placements x shininess x tessellation x method, 256^2.
+  // 1. Training sweep: 4 scenes x 4 light placements x shininess x tessellation x method, 256^2
+  // (--quick: 96^2, and the other sizes smaller too, so that the tool's own test stays short).
   std::vector<Point> train;
   for (const std::string& scene : scenes) {
     for (LightPlacement light : kPlacements) {
@@ -670,6 +671,7 @@ int run(int argc, char** argv) {
         c.scene = scene;
         c.light = light;
         c.shininess = shininess;
+        c.size = quick ? 96 : 256;
         c.lectureLight = scene == "sphere" && light == LightPlacement::PointNear;
         for (const facet::Shape& shape : ladder(scene)) {
           for (ShadingMethod method : kMethods)
@@ -689,7 +691,7 @@ int run(int argc, char** argv) {
     c.scene = "sphere";
     c.lectureLight = true;
     c.shininess = 100.0;
-    for (int size : {128, 512}) {
+    for (int size : quick ? std::vector<int>{64, 128} : std::vector<int>{128, 512}) {
       c.size = size;
       for (const facet::Shape& shape : ladder("sphere")) {
         for (ShadingMethod method : kMethods) {
@@ -904,7 +906,7 @@ int run(int argc, char** argv) {
                             : c.light == LightPlacement::PointNear ? uniform(2.0, 4.5)
                                                                    : 0.0;
           c.shininess = std::round(std::exp(uniform(std::log(3.0), std::log(400.0))));
-          c.size = 160 + 32 * static_cast<int>(uniform(0.0, 6.999));
+          c.size = (quick ? 64 : 160) + (quick ? 16 : 32) * static_cast<int>(uniform(0.0, 6.999));
           c.offset = glm::dvec3(uniform(-0.35, 0.35), uniform(-0.35, 0.35), uniform(-1.0, 0.4));
           c.scale = uniform(0.6, 1.1);
           heldoutCases.push_back(c);
