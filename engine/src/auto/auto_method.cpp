@@ -3,10 +3,13 @@
 #include "facet/auto_method.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <numbers>
+#include <thread>
 
 #include <glm/gtc/matrix_access.hpp>
 #include <nlohmann/json.hpp>
@@ -379,6 +382,39 @@ AutoCandidate measureCandidate(const Scene& scene, const Object& object, const S
   return c;
 }
 
+// Measures candidates [first, first + count) of `shapes` at once, one thread per core; the
+// results are the same as one after the other (each measurement reads only const data).
+std::vector<AutoCandidate> measureBatch(const Scene& scene, const Object& object,
+                                        const std::vector<Shape>& shapes, std::size_t first,
+                                        std::size_t count, int width, int height,
+                                        const Mesh* finest) {
+  std::vector<AutoCandidate> batch(count);
+  std::vector<std::exception_ptr> failures(count);
+  std::atomic<std::size_t> next{0};
+  const auto work = [&]() {
+    for (std::size_t k = next++; k < count; k = next++) {
+      try {
+        const Shape& shape = shapes[first + k];
+        batch[k] = measureCandidate(scene, object, shape, buildMesh(shape), width, height, finest);
+      } catch (...) {
+        failures[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (std::size_t t = 1; t < count; ++t) helpers.emplace_back(work);
+  work();
+  for (std::thread& helper : helpers) helper.join();
+  for (const std::exception_ptr& failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
+  return batch;
+}
+
+std::size_t measuringThreads() {
+  return std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+}
+
 bool isSwept(const std::vector<Shape>& ladder, const Shape& shape) {
   const std::string text = tessellationText(shape);
   return std::any_of(ladder.begin(), ladder.end(),
@@ -408,12 +444,17 @@ std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t index,
     return candidates;
   }
   const std::shared_ptr<const Mesh> finest = buildMesh(ladder.back());
-  for (const Shape& shape : autoTessellationCandidates(object.shape)) {
-    candidates.push_back(
-        measureCandidate(scene, object, shape, buildMesh(shape), width, height, finest.get()));
-    candidates.back().swept = isSwept(ladder, shape);
-    // Finer than half a pixel per edge draws the same image at a higher cost.
-    if (candidates.back().features.edgePx < kFinestEdgePx) break;
+  const std::vector<Shape> shapes = autoTessellationCandidates(object.shape);
+  for (std::size_t first = 0; first < shapes.size();) {
+    const std::size_t count = std::min(measuringThreads(), shapes.size() - first);
+    for (AutoCandidate& c :
+         measureBatch(scene, object, shapes, first, count, width, height, finest.get())) {
+      c.swept = isSwept(ladder, c.shape);
+      candidates.push_back(std::move(c));
+      // Finer than half a pixel per edge draws the same image at a higher cost.
+      if (candidates.back().features.edgePx < kFinestEdgePx) return candidates;
+    }
+    first += count;
   }
   return candidates;
 }
@@ -463,28 +504,36 @@ std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int h
       continue;
     }
     // As autoCandidates, but coarse to fine only while a finer candidate can still be cheaper.
+    // Measured a batch at a time (one candidate per core), then read in order; a batch may
+    // measure a few candidates past the stop, which are dropped.
     const std::shared_ptr<const Mesh> finest = buildMesh(ladder.back());
+    std::vector<Shape> shapes;
+    for (const Shape& shape : autoTessellationCandidates(object.shape)) {
+      if (model.betweenRungs || isSwept(ladder, shape)) shapes.push_back(shape);
+    }
     std::vector<AutoCandidate> candidates;
     double bestMs = 0.0;
-    bool haveBest = false;
-    for (const Shape& shape : autoTessellationCandidates(object.shape)) {
-      const bool swept = isSwept(ladder, shape);
-      if (!model.betweenRungs && !swept) continue;
-      candidates.push_back(
-          measureCandidate(scene, object, shape, buildMesh(shape), width, height, finest.get()));
-      candidates.back().swept = swept;
-      const AutoFeatures& f = candidates.back().features;
-      double cheapest = 1e300;
-      for (ShadingMethod method : kMethods) {
-        const double ms = model.predictMs(method, f);
-        cheapest = std::min(cheapest, ms);
-        if (model.predictError(method, f) <= tolerance && (!haveBest || ms < bestMs)) {
-          bestMs = ms;
-          haveBest = true;
+    bool haveBest = false, stop = false;
+    for (std::size_t first = 0; first < shapes.size() && !stop;) {
+      const std::size_t count = std::min(measuringThreads(), shapes.size() - first);
+      for (AutoCandidate& c :
+           measureBatch(scene, object, shapes, first, count, width, height, finest.get())) {
+        c.swept = isSwept(ladder, c.shape);
+        candidates.push_back(std::move(c));
+        const AutoFeatures& f = candidates.back().features;
+        double cheapest = 1e300;
+        for (ShadingMethod method : kMethods) {
+          const double ms = model.predictMs(method, f);
+          cheapest = std::min(cheapest, ms);
+          if (model.predictError(method, f) <= tolerance && (!haveBest || ms < bestMs)) {
+            bestMs = ms;
+            haveBest = true;
+          }
         }
+        stop = f.edgePx < kFinestEdgePx || (haveBest && cheapest > bestMs);
+        if (stop) break;
       }
-      if (f.edgePx < kFinestEdgePx) break;
-      if (haveBest && cheapest > bestMs) break;
+      first += count;
     }
     choices.push_back(chooseAmong(i, candidates, tolerance, model));
   }
