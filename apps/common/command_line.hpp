@@ -3,6 +3,7 @@
 #pragma once
 
 #include <climits>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -30,6 +31,19 @@ inline long long parseInteger(const std::string& flag, const std::string& text,
   if (value < minimum || value > maximum)
     badFlag(flag, text,
             "must be in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]");
+  return value;
+}
+
+// The whole of `text` as a finite number.
+inline double parseNumber(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    badFlag(flag, text, "not a number");
+  }
+  if (used != text.size() || !std::isfinite(value)) badFlag(flag, text, "not a number");
   return value;
 }
 

@@ -20,6 +20,7 @@ namespace {
 
 using facet::cli::badFlag;
 using facet::cli::parseInteger;
+using facet::cli::parseNumber;
 using facet::cli::parseSize;
 
 constexpr int kExitOk = 0;
@@ -96,15 +97,8 @@ Options parse(int argc, char** argv) {
         badFlag(arg, text, "expected flat, gouraud, phong or auto");
     } else if (arg == "--tolerance") {
       const std::string text = value();
-      std::size_t used = 0;
-      double tolerance = 0.0;
-      try {
-        tolerance = std::stod(text, &used);
-      } catch (const std::exception&) {
-        badFlag(arg, text, "not a number");
-      }
-      if (used != text.size() || !(tolerance > 0.0) || !std::isfinite(tolerance))
-        badFlag(arg, text, "expected a positive number (p99 error in 1/255)");
+      const double tolerance = parseNumber(arg, text);
+      if (!(tolerance > 0.0)) badFlag(arg, text, "expected a positive number (p99 error in 1/255)");
       options.tolerance = tolerance;
     } else if (arg == "-f" || arg == "--format") {
       const std::string text = value();

@@ -24,6 +24,7 @@ namespace {
 
 using facet::cli::badFlag;
 using facet::cli::parseInteger;
+using facet::cli::parseNumber;
 
 constexpr int kExitOk = 0;
 constexpr int kExitDevice = 1;      // Vulkan or device failure; the run stopped
@@ -118,10 +119,8 @@ Options parse(int argc, char** argv) {
         badFlag(arg, o.progress, "expected auto, bar, lines or none");
     } else if (arg == "--progress-interval") {
       const std::string text = value();
-      char* end = nullptr;
-      o.progressInterval = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !(o.progressInterval > 0.0) ||
-          o.progressInterval > 86400.0)
+      o.progressInterval = parseNumber(arg, text);
+      if (!(o.progressInterval > 0.0) || o.progressInterval > 86400.0)
         badFlag(arg, text, "expected seconds > 0");
     } else if (arg == "-q" || arg == "--quiet") {
       o.quiet = true;

@@ -26,6 +26,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "command_line.hpp"
 #include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
 #include "facet/image.hpp"
@@ -552,8 +553,7 @@ int run(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string {
-      if (i + 1 >= argc)
-        throw facet::InputError("<command line>", arg, "(missing)", "needs a value");
+      if (i + 1 >= argc) facet::cli::badFlag(arg, "", "needs a value");
       return argv[++i];
     };
     if (arg == "--out") {
@@ -565,34 +565,17 @@ int run(int argc, char** argv) {
     } else if (arg == "--quick") {
       quick = true;
     } else if (arg == "--frames") {
-      const std::string text = next();
-      std::size_t used = 0;
-      try {
-        frames = std::stoi(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || frames < 1 || frames > 1000)
-        throw facet::InputError("<command line>", arg, text, "expected an integer in [1, 1000]");
+      frames = static_cast<int>(facet::cli::parseInteger(arg, next(), 1, 1000));
     } else if (arg == "--heldout-seed") {
-      const std::string text = next();
-      std::size_t used = 0;
-      unsigned long value = 0;
-      try {
-        value = std::stoul(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || value > 0xffffffffUL)
-        throw facet::InputError("<command line>", arg, text, "expected an integer in [0, 2^32)");
-      heldoutSeed = static_cast<std::uint32_t>(value);
+      heldoutSeed =
+          static_cast<std::uint32_t>(facet::cli::parseInteger(arg, next(), 0, 0xffffffffLL));
     } else if (arg == "-h" || arg == "--help") {
       std::puts(
           "usage: facet_study --out DIR [--model-source FILE.inc] [--peer FILE.jsonl] [--quick]"
           " [--frames N] [--heldout-seed N]");
       return 0;
     } else {
-      throw facet::InputError("<command line>", arg, arg, "unknown option");
+      facet::cli::badFlag(arg, arg, "unknown option");
     }
   }
   if (out.empty()) throw facet::InputError("<command line>", "--out", "(missing)", "is required");
