@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
@@ -51,7 +50,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 using Words = std::vector<std::string_view>;
 
-constexpr std::size_t kQuotedValueLength = 60;
 constexpr std::uintmax_t kMaxJobFileBytes = 64u << 20;
 constexpr int kMaxImageSide =
     1 << 16;  // beyond any device; the device's own limit is checked later
@@ -72,23 +70,6 @@ std::string listWords(const Words& words) {
   std::string text;
   for (std::string_view word : words) text += (text.empty() ? "" : ", ") + std::string(word);
   return text;
-}
-
-std::string quoted(const Json& value) {
-  std::string text = value.dump();
-  if (text.size() > kQuotedValueLength) text = text.substr(0, kQuotedValueLength - 3) + "...";
-  return text;
-}
-
-// "jobs[3]" + "size" -> "jobs[3].size"; "line 7:" + "size" -> "line 7: size".
-std::string member(const std::string& prefix, std::string_view key) {
-  if (prefix.empty()) return std::string(key);
-  if (prefix.back() == ':') return prefix + " " + std::string(key);
-  return prefix + "." + std::string(key);
-}
-
-std::string element(const std::string& prefix, std::size_t index) {
-  return prefix + "[" + std::to_string(index) + "]";
 }
 
 // The "why" of an InputError, without its "source: field = value: " head.
@@ -162,7 +143,7 @@ class Reader {
       fail(root.is_object() ? "jobs" : "(document)", *jobs,
            "expected an array of jobs [{...}, ...] (or an object with \"jobs\")");
     for (std::size_t i = 0; i < jobs->size(); ++i)
-      entry((*jobs)[i], element("jobs", i), i, defaults);
+      entry((*jobs)[i], jsonElement("jobs", i), i, defaults);
     return finish();
   }
 
@@ -195,7 +176,7 @@ class Reader {
 
   [[noreturn]] void fail(const std::string& field, const Json& value,
                          const std::string& why) const {
-    throw InputError(source_, field, quoted(value), why);
+    throw InputError(source_, field, quotedJson(value), why);
   }
 
   void requireObject(const Json& value, const std::string& field) const {
@@ -206,9 +187,9 @@ class Reader {
                  std::string_view forbidden) const {
     for (const auto& [key, value] : object.items()) {
       if (!forbidden.empty() && key == forbidden)
-        fail(member(prefix, key), value, "not allowed here (a sweep belongs to a job)");
+        fail(jsonMember(prefix, key), value, "not allowed here (a sweep belongs to a job)");
       if (!contains(allowed, key))
-        fail(member(prefix, key), value,
+        fail(jsonMember(prefix, key), value,
              "unknown field (allowed here: " + listWords(allowed) + ")");
     }
   }
@@ -255,7 +236,7 @@ class Reader {
                   const std::string& path) const {
     if (key == "camera") {
       requireObject(value, path);
-      for (const auto& [sub, v] : value.items()) fields.camera[sub] = {&v, member(path, sub)};
+      for (const auto& [sub, v] : value.items()) fields.camera[sub] = {&v, jsonMember(path, sub)};
       fields.cameraPath = path;
     } else {
       fields.plain[key] = {&value, path};
@@ -265,7 +246,7 @@ class Reader {
   void layer(Fields& fields, const Json& object, const std::string& prefix) const {
     for (const auto& [key, value] : object.items()) {
       if (key == "sweep") continue;
-      layerField(fields, key, value, member(prefix, key));
+      layerField(fields, key, value, jsonMember(prefix, key));
     }
   }
 
@@ -280,20 +261,20 @@ class Reader {
     std::vector<SweepDimension> sweep;
     std::size_t combinations = 1;
     if (const auto it = value.find("sweep"); it != value.end()) {
-      const std::string path = member(prefix, "sweep");
+      const std::string path = jsonMember(prefix, "sweep");
       requireObject(*it, path);
       if (it->empty())
         fail(path, *it,
              "an empty sweep; give lists of values, e.g. {\"method\": [\"flat\", \"phong\"]}");
       for (const auto& [key, list] : it->items()) {
-        const std::string keyPath = member(path, key);
+        const std::string keyPath = jsonMember(path, key);
         if (!contains(kSweepKeys, key))
           fail(keyPath, list, "cannot be swept (these can: " + listWords(kSweepKeys) + ")");
         if (!list.is_array() || list.empty())
           fail(keyPath, list, "expected a non-empty array of the values to sweep over");
         SweepDimension dimension{key, {}};
         for (std::size_t i = 0; i < list.size(); ++i)
-          dimension.values.push_back({&list[i], element(keyPath, i)});
+          dimension.values.push_back({&list[i], jsonElement(keyPath, i)});
         combinations = checkedProduct(combinations, list.size(), keyPath, list);
         sweep.push_back(std::move(dimension));
       }
@@ -377,13 +358,13 @@ class Reader {
     } catch (const InputError& e) {
       // "camera.near" -> the path where "near" was written (or the job's camera).
       std::string field = e.field();
-      std::string path = f.cameraPath.empty() ? member(prefix, "camera") : f.cameraPath;
+      std::string path = f.cameraPath.empty() ? jsonMember(prefix, "camera") : f.cameraPath;
       if (field.rfind("camera.", 0) == 0) {
         const std::string rest = field.substr(7);
         const std::string key = rest.substr(0, rest.find_first_of(".["));
         const auto it = f.camera.find(key);
-        path =
-            it != f.camera.end() ? it->second.path + rest.substr(key.size()) : member(path, rest);
+        path = it != f.camera.end() ? it->second.path + rest.substr(key.size())
+                                    : jsonMember(path, rest);
       }
       throw InputError(source_, path, e.value(), reasonOf(e));
     }
@@ -427,15 +408,15 @@ class Reader {
     checkKeys(*o->value, o->path, kTurntableKeys, "");
     const auto views = o->value->find("views");
     if (views == o->value->end())
-      throw InputError(source_, member(o->path, "views"), "(missing)",
+      throw InputError(source_, jsonMember(o->path, "views"), "(missing)",
                        "a turntable needs the number of views");
-    t.views = integer({&*views, member(o->path, "views")}, 1, static_cast<int>(kMaxJobs));
+    t.views = integer({&*views, jsonMember(o->path, "views")}, 1, static_cast<int>(kMaxJobs));
     if (const auto it = o->value->find("degrees"); it != o->value->end())
-      t.degrees = number(*it, member(o->path, "degrees"));
+      t.degrees = number(*it, jsonMember(o->path, "degrees"));
     if (const auto it = o->value->find("start"); it != o->value->end())
-      t.start = number(*it, member(o->path, "start"));
+      t.start = number(*it, jsonMember(o->path, "start"));
     if (const auto it = o->value->find("axis"); it != o->value->end()) {
-      const std::string path = member(o->path, "axis");
+      const std::string path = jsonMember(o->path, "axis");
       if (!it->is_array() || it->size() != 3) fail(path, *it, "expected 3 numbers [x, y, z]");
       const glm::dvec3 axis(number((*it)[0], path), number((*it)[1], path), number((*it)[2], path));
       if (glm::dot(axis, axis) < 1e-24) fail(path, *it, "must not be zero");
@@ -478,13 +459,13 @@ class Reader {
               std::size_t combinations, std::size_t& n) {
     const Origin* sceneField = find(f, "scene");
     if (!sceneField)
-      throw InputError(source_, member(prefix, "scene"), "(missing)",
+      throw InputError(source_, jsonMember(prefix, "scene"), "(missing)",
                        "every job needs a scene: a scene file (relative to the job file) or "
                        "\"@default\"");
     const LoadedScene& loaded = scene(*sceneField);
     const Origin* outputField = find(f, "output");
     if (!outputField)
-      throw InputError(source_, member(prefix, "output"), "(missing)",
+      throw InputError(source_, jsonMember(prefix, "output"), "(missing)",
                        "every job needs an output path, e.g. \"out/{scene}_{index:04}.png\"");
     const std::string& pattern = string(*outputField);
     try {
@@ -536,7 +517,7 @@ class Reader {
     const Turntable spin = turntable(f);
     const glm::dvec3 axis = spin.axis.value_or(glm::dvec3(base.up));
     const std::size_t perEntry = checkedProduct(combinations, static_cast<std::size_t>(spin.views),
-                                                member(prefix, "turntable"), Json());
+                                                jsonMember(prefix, "turntable"), Json());
     if (jobs_.size() + static_cast<std::size_t>(spin.views) > kMaxJobs)
       throw InputError(source_, name, "(" + std::to_string(jobs_.size()) + " images before it)",
                        "the file makes more than " + std::to_string(kMaxJobs) + " images");
@@ -664,24 +645,7 @@ JobList parseJobs(const std::string& text, const std::string& source, bool jsonL
 
 JobList loadJobFile(const std::filesystem::path& path, const JobFileOptions& options) {
   const std::string name = path.string();
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (error || !std::filesystem::exists(status))
-    throw InputError(name, "file", name, "no such file");
-  if (std::filesystem::is_directory(status))
-    throw InputError(name, "file", name, "is a directory, not a job file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name, "file", name, "cannot be opened for reading");
-  std::string text;
-  char chunk[1 << 14];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxJobFileBytes)
-      throw InputError(name, "file", name,
-                       "too large for a job file (limit " + std::to_string(kMaxJobFileBytes) +
-                           " bytes; use sweeps)");
-  }
-  if (in.bad()) throw InputError(name, "file", name, "read error");
+  const std::string text = readInputFile(path, kMaxJobFileBytes, "job file", "; use sweeps");
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   const bool lines = ext == ".jsonl" || ext == ".ndjson";

@@ -1,11 +1,15 @@
 // JSON as Facet reads its own files (scene files, batch job files): comments are allowed; a key
 // given twice in one object and nesting deeper than 64 levels are errors; a syntax error or a
 // number too large for a double names the line and quotes it. Every error is an InputError
-// naming `source`, the field (or "line N") and the value.
+// naming `source`, the field (or "line N") and the value. Also the pieces both readers build
+// their messages from, and the bounded read of the file itself.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <filesystem>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -23,5 +27,20 @@ struct StrictJsonOptions {
 
 nlohmann::ordered_json parseStrictJson(const std::string& text, const std::string& source,
                                        const StrictJsonOptions& options = {});
+
+// Field paths in messages: "jobs[3]" + "size" -> "jobs[3].size"; "line 7:" + "size" ->
+// "line 7: size"; "" + "size" -> "size".
+std::string jsonMember(const std::string& prefix, std::string_view key);
+// "objects" + 2 -> "objects[2]".
+std::string jsonElement(const std::string& prefix, std::size_t index);
+// A value as JSON text for a message, cut to 60 characters ("..." at the end).
+std::string quotedJson(const nlohmann::ordered_json& value);
+
+// The whole of the input file `path` (`kind`, e.g. "scene file", names it in messages), read in
+// binary. InputError (source and value: the path) when it does not exist, is a folder, cannot be
+// read, or is larger than `maxBytes` ("too large for a <kind> (limit N bytes<hint>)"; the value
+// is then its size where the file system reports one).
+std::string readInputFile(const std::filesystem::path& path, std::uintmax_t maxBytes,
+                          const std::string& kind, const std::string& hint = "");
 
 }  // namespace facet

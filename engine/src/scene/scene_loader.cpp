@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <limits>
@@ -34,22 +33,7 @@ namespace {
 // Ordered, so that object members are checked (and errors reported) in the order written.
 using Json = nlohmann::ordered_json;
 
-constexpr std::size_t kQuotedValueLength = 60;
 constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20;
-
-std::string quoted(const Json& value) {
-  std::string text = value.dump();
-  if (text.size() > kQuotedValueLength) text = text.substr(0, kQuotedValueLength - 3) + "...";
-  return text;
-}
-
-std::string member(const std::string& prefix, std::string_view key) {
-  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
-}
-
-std::string element(const std::string& prefix, std::size_t index) {
-  return prefix + "[" + std::to_string(index) + "]";
-}
 
 std::string listWords(const std::vector<std::string_view>& words) {
   std::string text;
@@ -123,12 +107,12 @@ class SceneReader {
     if (const Json* v = find(root, "objects")) {
       requireArray(*v, "objects");
       for (std::size_t i = 0; i < v->size(); ++i) {
-        scene.objects.push_back(object((*v)[i], element("objects", i), scene.objects.size()));
+        scene.objects.push_back(object((*v)[i], jsonElement("objects", i), scene.objects.size()));
       }
     }
     if (const Json* v = find(root, "models")) {
       requireArray(*v, "models");
-      for (std::size_t i = 0; i < v->size(); ++i) model((*v)[i], element("models", i), scene);
+      for (std::size_t i = 0; i < v->size(); ++i) model((*v)[i], jsonElement("models", i), scene);
     }
     if (const Json* v = find(root, "lights")) {
       requireArray(*v, "lights");
@@ -138,7 +122,7 @@ class SceneReader {
                  " are supported");
       }
       for (std::size_t i = 0; i < v->size(); ++i) {
-        scene.lights.push_back(light((*v)[i], element("lights", i), scene.objects));
+        scene.lights.push_back(light((*v)[i], jsonElement("lights", i), scene.objects));
       }
     }
     validateScene(scene, source_);
@@ -150,7 +134,7 @@ class SceneReader {
 
   [[noreturn]] void fail(const std::string& field, const Json& value,
                          const std::string& why) const {
-    throw InputError(source_, field, quoted(value), why);
+    throw InputError(source_, field, quotedJson(value), why);
   }
 
   static const Json* find(const Json& object, std::string_view key) {
@@ -168,7 +152,7 @@ class SceneReader {
   void checkKeys(const Json& object, const std::string& prefix, const Words& allowed) const {
     for (const auto& [key, value] : object.items()) {
       if (!contains(allowed, key)) {
-        fail(member(prefix, key), value,
+        fail(jsonMember(prefix, key), value,
              "unknown field (allowed here: " + listWords(allowed) + ")");
       }
     }
@@ -272,22 +256,24 @@ class SceneReader {
     requireObject(value, prefix);
     checkKeys(value, prefix, kCameraKeys);
     Camera c;
-    if (const Json* v = find(value, "position")) c.position = vec3(*v, member(prefix, "position"));
-    if (const Json* v = find(value, "target")) c.target = vec3(*v, member(prefix, "target"));
-    if (const Json* v = find(value, "up")) c.up = vec3(*v, member(prefix, "up"));
+    if (const Json* v = find(value, "position"))
+      c.position = vec3(*v, jsonMember(prefix, "position"));
+    if (const Json* v = find(value, "target")) c.target = vec3(*v, jsonMember(prefix, "target"));
+    if (const Json* v = find(value, "up")) c.up = vec3(*v, jsonMember(prefix, "up"));
     if (const Json* v = find(value, "projection")) {
       c.projection =
-          keyword<Camera::Projection>(*v, member(prefix, "projection"),
+          keyword<Camera::Projection>(*v, jsonMember(prefix, "projection"),
                                       {{"perspective", Camera::Projection::Perspective},
                                        {"orthographic", Camera::Projection::Orthographic}});
     }
     if (const Json* v = find(value, "fov_y"))
-      c.fovYDegrees = floatNumber(*v, member(prefix, "fov_y"));
+      c.fovYDegrees = floatNumber(*v, jsonMember(prefix, "fov_y"));
     if (const Json* v = find(value, "ortho_height")) {
-      c.orthoHeight = floatNumber(*v, member(prefix, "ortho_height"));
+      c.orthoHeight = floatNumber(*v, jsonMember(prefix, "ortho_height"));
     }
-    if (const Json* v = find(value, "near")) c.nearPlane = floatNumber(*v, member(prefix, "near"));
-    if (const Json* v = find(value, "far")) c.farPlane = floatNumber(*v, member(prefix, "far"));
+    if (const Json* v = find(value, "near"))
+      c.nearPlane = floatNumber(*v, jsonMember(prefix, "near"));
+    if (const Json* v = find(value, "far")) c.farPlane = floatNumber(*v, jsonMember(prefix, "far"));
     detail::checkCamera(c, source_, prefix);
     return c;
   }
@@ -296,15 +282,19 @@ class SceneReader {
     requireObject(value, prefix);
     checkKeys(value, prefix, kMaterialKeys);
     Material m;
-    if (const Json* v = find(value, "ambient")) m.ambient = color(*v, member(prefix, "ambient"));
-    if (const Json* v = find(value, "diffuse")) m.diffuse = color(*v, member(prefix, "diffuse"));
-    if (const Json* v = find(value, "specular")) m.specular = color(*v, member(prefix, "specular"));
-    if (const Json* v = find(value, "emission")) m.emission = color(*v, member(prefix, "emission"));
+    if (const Json* v = find(value, "ambient"))
+      m.ambient = color(*v, jsonMember(prefix, "ambient"));
+    if (const Json* v = find(value, "diffuse"))
+      m.diffuse = color(*v, jsonMember(prefix, "diffuse"));
+    if (const Json* v = find(value, "specular"))
+      m.specular = color(*v, jsonMember(prefix, "specular"));
+    if (const Json* v = find(value, "emission"))
+      m.emission = color(*v, jsonMember(prefix, "emission"));
     if (const Json* v = find(value, "shininess")) {
-      m.shininess = floatNumber(*v, member(prefix, "shininess"));
+      m.shininess = floatNumber(*v, jsonMember(prefix, "shininess"));
     }
     if (const Json* v = find(value, "alpha")) {
-      const std::string field = member(prefix, "alpha");
+      const std::string field = jsonMember(prefix, "alpha");
       const Json* diffuse = find(value, "diffuse");
       if (diffuse && diffuse->is_array() && diffuse->size() == 4) {
         fail(field, *v, "diffuse already gives the alpha as its 4th number; give only one");
@@ -321,7 +311,7 @@ class SceneReader {
     requireObject(value, prefix);
     for (const auto& [name, definition] : value.items()) {
       if (name.empty()) fail(prefix, value, "a material name must not be empty");
-      materials_.emplace(name, material(definition, member(prefix, name)));
+      materials_.emplace(name, material(definition, jsonMember(prefix, name)));
     }
   }
 
@@ -348,7 +338,7 @@ class SceneReader {
     Shape s;
     const ShapeSyntax* syntax = &kShapes[0];
     if (const Json* v = find(value, "shape")) {
-      const std::string field = member(prefix, "shape");
+      const std::string field = jsonMember(prefix, "shape");
       syntax = nullptr;
       if (v->is_string()) {
         for (const ShapeSyntax& candidate : kShapes) {
@@ -360,7 +350,7 @@ class SceneReader {
     s.kind = syntax->kind;
     for (const auto& [key, v] : value.items()) {
       if (!contains(kAllShapeParameters, key)) continue;
-      const std::string field = member(prefix, key);
+      const std::string field = jsonMember(prefix, key);
       if (!contains(syntax->parameters, key)) {
         fail(field, v,
              "not a parameter of shape " + std::string(syntax->name) +
@@ -397,7 +387,7 @@ class SceneReader {
     const Json* rotate = find(value, "rotate");
     const Json* scale = find(value, "scale");
     if (matrix) {
-      const std::string field = member(prefix, "matrix");
+      const std::string field = jsonMember(prefix, "matrix");
       if (translate || rotate || scale) {
         fail(field, *matrix, "give either matrix or translate/rotate/scale, not both");
       }
@@ -408,10 +398,10 @@ class SceneReader {
       return model;
     }
     glm::dvec3 t(0.0), r(0.0), s(1.0);
-    if (translate) t = glm::dvec3(vec3(*translate, member(prefix, "translate")));
-    if (rotate) r = glm::dvec3(vec3(*rotate, member(prefix, "rotate")));
+    if (translate) t = glm::dvec3(vec3(*translate, jsonMember(prefix, "translate")));
+    if (rotate) r = glm::dvec3(vec3(*rotate, jsonMember(prefix, "rotate")));
     if (scale) {
-      const std::string field = member(prefix, "scale");
+      const std::string field = jsonMember(prefix, "scale");
       if (scale->is_number()) {
         s = glm::dvec3(static_cast<double>(floatNumber(*scale, field)));
       } else {
@@ -433,7 +423,7 @@ class SceneReader {
     model = glm::rotate(model, glm::radians(r.x), glm::dvec3(1.0, 0.0, 0.0));
     model = glm::scale(model, s);
     const glm::mat4 result(model);
-    detail::checkModelMatrix(result, source_, member(prefix, scale ? "scale" : "rotate"));
+    detail::checkModelMatrix(result, source_, jsonMember(prefix, scale ? "scale" : "rotate"));
     return result;
   }
 
@@ -441,14 +431,14 @@ class SceneReader {
     requireObject(value, prefix);
     for (const auto& [key, v] : value.items()) {
       if (!contains(kObjectKeys, key) && !contains(kAllShapeParameters, key)) {
-        fail(member(prefix, key), v,
+        fail(jsonMember(prefix, key), v,
              "unknown field (allowed here: " + listWords(kObjectKeys) +
                  ", and the shape's parameters)");
       }
     }
     Object o;
     if (const Json* v = find(value, "name")) {
-      const std::string field = member(prefix, "name");
+      const std::string field = jsonMember(prefix, "name");
       o.name = string(*v, field);
       if (o.name.empty()) fail(field, *v, "an object name must not be empty (omit it instead)");
       if (!objectIndices_.emplace(o.name, index).second) {
@@ -460,18 +450,18 @@ class SceneReader {
     o.shape = shape(value, prefix);
     o.model = transform(value, prefix);
     if (const Json* v = find(value, "material")) {
-      o.material = materialReference(*v, member(prefix, "material"));
+      o.material = materialReference(*v, jsonMember(prefix, "material"));
     }
-    if (const Json* v = find(value, "method")) o.method = method(*v, member(prefix, "method"));
+    if (const Json* v = find(value, "method")) o.method = method(*v, jsonMember(prefix, "method"));
     if (const Json* v = find(value, "cull")) {
       o.cull = keyword<CullMode>(
-          *v, member(prefix, "cull"),
+          *v, jsonMember(prefix, "cull"),
           {{"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}});
     }
     if (const Json* v = find(value, "two_sided"))
-      o.twoSided = boolean(*v, member(prefix, "two_sided"));
+      o.twoSided = boolean(*v, jsonMember(prefix, "two_sided"));
     if (const Json* v = find(value, "back_material")) {
-      const std::string field = member(prefix, "back_material");
+      const std::string field = jsonMember(prefix, "back_material");
       if (!o.twoSided) fail(field, *v, "a back material is used only with \"two_sided\": true");
       o.backMaterial = materialReference(*v, field);
     }
@@ -500,7 +490,7 @@ class SceneReader {
   enum class LightType { Point, Directional, Spot };
   LightType lightType(const Json& value, const std::string& prefix) const {
     if (const Json* v = find(value, "type")) {
-      return keyword<LightType>(*v, member(prefix, "type"),
+      return keyword<LightType>(*v, jsonMember(prefix, "type"),
                                 {{"point", LightType::Point},
                                  {"directional", LightType::Directional},
                                  {"spot", LightType::Spot}});
@@ -529,21 +519,24 @@ class SceneReader {
                                                      : "directional";
     auto forbid = [&](std::string_view key, const std::string& why) {
       if (const Json* v = find(value, key)) {
-        fail(member(prefix, key), *v,
+        fail(jsonMember(prefix, key), *v,
              "not a field of a " + std::string(typeName) + " light" + (why.empty() ? "" : ": ") +
                  why);
       }
     };
 
     Light l;
-    if (const Json* v = find(value, "ambient")) l.ambient = color(*v, member(prefix, "ambient"));
-    if (const Json* v = find(value, "diffuse")) l.diffuse = color(*v, member(prefix, "diffuse"));
-    if (const Json* v = find(value, "specular")) l.specular = color(*v, member(prefix, "specular"));
+    if (const Json* v = find(value, "ambient"))
+      l.ambient = color(*v, jsonMember(prefix, "ambient"));
+    if (const Json* v = find(value, "diffuse"))
+      l.diffuse = color(*v, jsonMember(prefix, "diffuse"));
+    if (const Json* v = find(value, "specular"))
+      l.specular = color(*v, jsonMember(prefix, "specular"));
 
     const Json* position = find(value, "position");
     glm::vec4 homogeneous(0.0f, 0.0f, 1.0f, type == LightType::Directional ? 0.0f : 1.0f);
     if (position) {
-      const std::string field = member(prefix, "position");
+      const std::string field = jsonMember(prefix, "position");
       const std::vector<float> p =
           numbers(*position, field, {3, 4}, "3 numbers [x, y, z] or 4 [x, y, z, w]");
       homogeneous = glm::vec4(p[0], p[1], p[2], p.size() == 4 ? p[3] : 1.0f);
@@ -561,7 +554,7 @@ class SceneReader {
       }
     }
     if (const Json* v = find(value, "direction")) {
-      const std::string field = member(prefix, "direction");
+      const std::string field = jsonMember(prefix, "direction");
       if (type != LightType::Directional) {
         fail(field, *v,
              "not a field of a " + std::string(typeName) +
@@ -576,26 +569,26 @@ class SceneReader {
     if (type == LightType::Directional) {
       forbid("attenuation", "a directional light is not attenuated");
     } else if (const Json* v = find(value, "attenuation")) {
-      l.attenuation = vec3(*v, member(prefix, "attenuation"));
+      l.attenuation = vec3(*v, jsonMember(prefix, "attenuation"));
     }
 
     if (type == LightType::Spot) {
       const Json* cutoff = find(value, "spot_cutoff");
       if (!cutoff) {
-        throw InputError(source_, member(prefix, "spot_cutoff"), "(missing)",
+        throw InputError(source_, jsonMember(prefix, "spot_cutoff"), "(missing)",
                          "a spot light needs the half-angle of its cone, in [0, 90] degrees");
       }
-      const std::string field = member(prefix, "spot_cutoff");
+      const std::string field = jsonMember(prefix, "spot_cutoff");
       l.spotCutoffDegrees = floatNumber(*cutoff, field);
       if (l.spotCutoffDegrees < 0.0f || l.spotCutoffDegrees > 90.0f) {
         fail(field, *cutoff,
              "a spot light's cutoff must be in [0, 90] degrees (for no cone use type point)");
       }
       if (const Json* v = find(value, "spot_direction")) {
-        l.spotDirection = vec3(*v, member(prefix, "spot_direction"));
+        l.spotDirection = vec3(*v, jsonMember(prefix, "spot_direction"));
       }
       if (const Json* v = find(value, "spot_exponent")) {
-        l.spotExponent = floatNumber(*v, member(prefix, "spot_exponent"));
+        l.spotExponent = floatNumber(*v, jsonMember(prefix, "spot_exponent"));
       }
     } else {
       forbid("spot_cutoff", "only spot lights have a cone");
@@ -603,7 +596,7 @@ class SceneReader {
       forbid("spot_exponent", "only spot lights have a cone");
     }
 
-    if (const Json* v = find(value, "attach")) attach(*v, member(prefix, "attach"), objects, l);
+    if (const Json* v = find(value, "attach")) attach(*v, jsonMember(prefix, "attach"), objects, l);
     detail::checkLight(l, objects.size(), source_, prefix);
     return l;
   }
@@ -704,17 +697,17 @@ class SceneReader {
     checkKeys(value, prefix, kModelKeys);
     const Json* file = find(value, "file");
     if (!file) {
-      throw InputError(source_, member(prefix, "file"), "(missing)",
+      throw InputError(source_, jsonMember(prefix, "file"), "(missing)",
                        "a model needs its glTF file, relative to the scene file");
     }
-    const std::filesystem::path path = modelPath(*file, member(prefix, "file"));
+    const std::filesystem::path path = modelPath(*file, jsonMember(prefix, "file"));
     std::string name = path.stem().string();
     if (const Json* v = find(value, "name")) {
-      name = string(*v, member(prefix, "name"));
-      if (name.empty()) fail(member(prefix, "name"), *v, "a model name must not be empty");
+      name = string(*v, jsonMember(prefix, "name"));
+      if (name.empty()) fail(jsonMember(prefix, "name"), *v, "a model name must not be empty");
     }
     if (!modelNames_.insert(name).second || objectIndices_.count(name)) {
-      fail(member(prefix, find(value, "name") ? "name" : "file"),
+      fail(jsonMember(prefix, find(value, "name") ? "name" : "file"),
            find(value, "name") ? *find(value, "name") : *file,
            "another model or object already has the name \"" + name + "\"");
     }
@@ -723,40 +716,42 @@ class SceneReader {
     options.headlightWhenUnlit = false;
     options.root = *baseDir_;
     if (const Json* v = find(value, "scene")) {
-      const std::string field = member(prefix, "scene");
+      const std::string field = jsonMember(prefix, "scene");
       options.scene =
           v->is_number_integer() ? std::to_string(integer(*v, field)) : string(*v, field);
     }
     if (const Json* v = find(value, "normals")) {
       options.missingNormals =
-          keyword<GltfNormals>(*v, member(prefix, "normals"),
+          keyword<GltfNormals>(*v, jsonMember(prefix, "normals"),
                                {{"flat", GltfNormals::Flat}, {"smooth", GltfNormals::Smooth}});
     }
     if (const Json* v = find(value, "crease_angle")) {
-      const std::string field = member(prefix, "crease_angle");
+      const std::string field = jsonMember(prefix, "crease_angle");
       options.creaseAngleDegrees = floatNumber(*v, field);
       if (options.creaseAngleDegrees < 0.0f || options.creaseAngleDegrees > 180.0f)
         fail(field, *v, "must be in [0, 180] degrees");
     }
     if (const Json* v = find(value, "light_falloff")) {
       options.lightFalloff =
-          keyword<LightFalloff>(*v, member(prefix, "light_falloff"),
+          keyword<LightFalloff>(*v, jsonMember(prefix, "light_falloff"),
                                 {{"lecture", LightFalloff::Lecture}, {"gltf", LightFalloff::Gltf}});
     }
     bool withLights = true;
-    if (const Json* v = find(value, "lights")) withLights = boolean(*v, member(prefix, "lights"));
+    if (const Json* v = find(value, "lights"))
+      withLights = boolean(*v, jsonMember(prefix, "lights"));
     const glm::mat4 placement = transform(value, prefix);
     std::optional<Material> everything;
     if (const Json* v = find(value, "material"))
-      everything = materialReference(*v, member(prefix, "material"));
+      everything = materialReference(*v, jsonMember(prefix, "material"));
     std::optional<ShadingMethod> objectMethod;
-    if (const Json* v = find(value, "method")) objectMethod = method(*v, member(prefix, "method"));
+    if (const Json* v = find(value, "method"))
+      objectMethod = method(*v, jsonMember(prefix, "method"));
 
     GltfModel loaded = loadGltf(path, options);
 
     std::map<std::string, Material> overrides;
     if (const Json* v = find(value, "override_materials")) {
-      const std::string field = member(prefix, "override_materials");
+      const std::string field = jsonMember(prefix, "override_materials");
       requireObject(*v, field);
       for (const auto& [gltfName, reference] : v->items()) {
         const auto known =
@@ -765,11 +760,11 @@ class SceneReader {
           std::string names;
           for (const std::string& n : loaded.materialNames)
             names += (names.empty() ? "" : ", ") + n;
-          fail(member(field, gltfName), reference,
+          fail(jsonMember(field, gltfName), reference,
                "the model has no material of this name (its materials: " +
                    (names.empty() ? "none" : names) + ")");
         }
-        overrides.emplace(gltfName, materialReference(reference, member(field, gltfName)));
+        overrides.emplace(gltfName, materialReference(reference, jsonMember(field, gltfName)));
       }
     }
 
@@ -778,7 +773,7 @@ class SceneReader {
     for (std::size_t i = 0; i < loaded.scene.objects.size(); ++i) {
       Object object = std::move(loaded.scene.objects[i]);
       object.model = glm::mat4(place * glm::dmat4(object.model));
-      detail::checkModelMatrix(object.model, source_, member(prefix, "matrix"));
+      detail::checkModelMatrix(object.model, source_, jsonMember(prefix, "matrix"));
       const int gltfMaterial = loaded.objectMaterials[i];
       if (gltfMaterial >= 0) {
         const auto it =
@@ -853,31 +848,7 @@ Scene loadSceneFile(const std::filesystem::path& path) {
 
 Scene loadSceneFile(const std::filesystem::path& path, const GltfOptions& gltf) {
   const std::string name = path.string();
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (error || !std::filesystem::exists(status)) {
-    throw InputError(name, "file", name, "no such file");
-  }
-  if (std::filesystem::is_directory(status)) {
-    throw InputError(name, "file", name, "is a directory, not a scene file");
-  }
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxSceneFileBytes) {
-    throw InputError(
-        name, "file", std::to_string(size) + " bytes",
-        "too large for a scene file (limit " + std::to_string(kMaxSceneFileBytes) + " bytes)");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name, "file", name, "cannot be opened for reading");
-  std::string text;
-  char chunk[1 << 14];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxSceneFileBytes) {
-      throw InputError(name, "file", name, "too large for a scene file");
-    }
-  }
-  if (in.bad()) throw InputError(name, "file", name, "read error");
+  const std::string text = readInputFile(path, kMaxSceneFileBytes, "scene file");
   std::filesystem::path baseDir = path.parent_path();
   if (baseDir.empty()) baseDir = ".";
   return parseScene(text, name, baseDir, gltf);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <fstream>
 #include <functional>
 #include <set>
 #include <string_view>
@@ -16,17 +17,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr std::size_t kQuotedLineLength = 60;
-
-// "jobs[3]" + "size" -> "jobs[3].size"; "line 7:" + "size" -> "line 7: size".
-std::string member(const std::string& prefix, std::string_view key) {
-  if (prefix.empty()) return std::string(key);
-  if (prefix.back() == ':') return prefix + " " + std::string(key);
-  return prefix + "." + std::string(key);
-}
-
-std::string element(const std::string& prefix, std::size_t index) {
-  return prefix + "[" + std::to_string(index) + "]";
-}
+constexpr std::size_t kQuotedValueLength = 60;
 
 // The 1-based line of a byte offset, and that line's text (for parse error messages).
 std::pair<std::size_t, std::string> lineAt(const std::string& text, std::size_t offset) {
@@ -76,7 +67,7 @@ class DuplicateKeyCheck {
         Frame& frame = frames_.back();
         frame.key = parsed.get<std::string>();
         if (!frame.keys.insert(frame.key).second)
-          throw InputError(source_, member(frame.path, frame.key), "(given twice)",
+          throw InputError(source_, jsonMember(frame.path, frame.key), "(given twice)",
                            "duplicate key (each key may appear once per JSON object)");
         break;
       }
@@ -105,7 +96,8 @@ class DuplicateKeyCheck {
     if (frames_.empty())
       return array && options_.rootPath.empty() ? options_.topArrayName : options_.rootPath;
     const Frame& parent = frames_.back();
-    return parent.array ? element(parent.path, parent.index) : member(parent.path, parent.key);
+    return parent.array ? jsonElement(parent.path, parent.index)
+                        : jsonMember(parent.path, parent.key);
   }
   void elementDone() {
     if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
@@ -154,6 +146,51 @@ Json parseStrictJson(const std::string& text, const std::string& source,
     const auto [line, lineText] = lineAt(text, offset);
     throw InputError(source, lineField(line), "\"" + lineText + "\"", "invalid JSON: " + why);
   }
+}
+
+std::string jsonMember(const std::string& prefix, std::string_view key) {
+  if (prefix.empty()) return std::string(key);
+  if (prefix.back() == ':') return prefix + " " + std::string(key);
+  return prefix + "." + std::string(key);
+}
+
+std::string jsonElement(const std::string& prefix, std::size_t index) {
+  return prefix + "[" + std::to_string(index) + "]";
+}
+
+std::string quotedJson(const Json& value) {
+  std::string text = value.dump();
+  if (text.size() > kQuotedValueLength) text = text.substr(0, kQuotedValueLength - 3) + "...";
+  return text;
+}
+
+std::string readInputFile(const std::filesystem::path& path, std::uintmax_t maxBytes,
+                          const std::string& kind, const std::string& hint) {
+  const std::string name = path.string();
+  const std::string tooLarge =
+      "too large for a " + kind + " (limit " + std::to_string(maxBytes) + " bytes" + hint + ")";
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) {
+    throw InputError(name, "file", name, "no such file");
+  }
+  if (std::filesystem::is_directory(status)) {
+    throw InputError(name, "file", name, "is a directory, not a " + kind);
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > maxBytes) {
+    throw InputError(name, "file", std::to_string(size) + " bytes", tooLarge);
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(name, "file", name, "cannot be opened for reading");
+  std::string text;
+  char chunk[1 << 14];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > maxBytes) throw InputError(name, "file", name, tooLarge);
+  }
+  if (in.bad()) throw InputError(name, "file", name, "read error");
+  return text;
 }
 
 }  // namespace facet
