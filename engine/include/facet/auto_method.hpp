@@ -48,10 +48,8 @@ struct AutoFeatures {
 // The spot cone's edge treated as a lobe of this sharpness (a spot exponent counts as itself).
 inline constexpr double kSpotEdgeSharpness = 30.0;
 
-// `highlightSampling` (default: `mesh`) is the mesh whose vertices are searched for a visible
-// highlight; the choice passes the finest candidate, so that a coarse mesh cannot hide one.
 AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mesh& mesh, int width,
-                             int height, const Mesh* highlightSampling = nullptr);
+                             int height);
 
 // The tessellations the choice considers for a shape, coarse to fine (the grid the study sweeps).
 // Empty for shapes without a tessellation parameter (cube, mesh): only the method is chosen.
@@ -123,7 +121,7 @@ struct AutoCandidate {
   bool swept = false;  // one of tessellationLadder's rungs (or the object's own mesh)
 };
 // The candidates of one object, coarse to fine (all of autoTessellationCandidates, or the object's
-// own mesh), measured in the view; the highlight is searched on the finest swept rung.
+// own mesh), measured in the view.
 std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t object, int width,
                                           int height);
 // The rule itself: the candidate x method with the least predicted ms among those predicted within

@@ -74,7 +74,7 @@ double specularPeak(const Scene& scene, const Object& object, const Mesh& mesh) 
 }  // namespace
 
 AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mesh& mesh, int width,
-                             int height, const Mesh* highlightSampling) {
+                             int height) {
   AutoFeatures f;
   f.triangles = mesh.triangleCount();
   f.kind = object.shape.kind;
@@ -122,8 +122,7 @@ AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mes
   const double nearDistance = 0.25 * std::max(radius, 1e-9);
 
   const bool specular =
-      object.material.hasSpecular() &&
-      specularPeak(scene, object, highlightSampling ? *highlightSampling : mesh) >= 0.5 / 255.0;
+      object.material.hasSpecular() && specularPeak(scene, object, mesh) >= 0.5 / 255.0;
   if (specular) f.shininess = object.material.shininess;
   for (const Light& light : scene.lights) {
     if (light.directional()) continue;
@@ -160,74 +159,66 @@ AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mes
   return f;
 }
 
-std::vector<Shape> tessellationLadder(const Shape& shape) {
-  std::vector<Shape> ladder;
-  const auto add = [&](auto set) {
-    Shape s = shape;
-    set(s);
-    ladder.push_back(s);
-  };
-  switch (shape.kind) {
+namespace {
+
+// The swept ladder of a shape kind, as its one tessellation parameter (sphere: segments, with
+// rings = segments / 2; torus: minor segments, with twice as many major; plane: divisions;
+// teapot: level). Empty for kinds without one.
+std::vector<int> ladderParameters(ShapeKind kind) {
+  switch (kind) {
     case ShapeKind::Sphere:
-      for (int n : {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256})
-        add([n](Shape& s) { s.segments = n, s.rings = n / 2; });
+      return {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
+    case ShapeKind::Torus:
+      return {6, 8, 12, 16, 24, 32, 48, 64, 96};
+    case ShapeKind::Plane:
+      return {1, 2, 4, 8, 16, 32, 64};
+    case ShapeKind::Teapot:
+      return {1, 2, 3, 4, 6, 8, 12, 16, 24};
+    case ShapeKind::Cube:
+    case ShapeKind::Mesh:
+      break;
+  }
+  return {};
+}
+
+// `shape` with its tessellation parameter set to n (as ladderParameters reads it).
+Shape withLadderParameter(const Shape& shape, int n) {
+  Shape s = shape;
+  switch (s.kind) {
+    case ShapeKind::Sphere:
+      s.segments = n, s.rings = n / 2;
       break;
     case ShapeKind::Torus:
-      for (int n : {6, 8, 12, 16, 24, 32, 48, 64, 96})
-        add([n](Shape& s) { s.minorSegments = n, s.majorSegments = 2 * n; });
+      s.minorSegments = n, s.majorSegments = 2 * n;
       break;
     case ShapeKind::Plane:
-      for (int n : {1, 2, 4, 8, 16, 32, 64}) add([n](Shape& s) { s.divisions = n; });
+      s.divisions = n;
       break;
     case ShapeKind::Teapot:
-      for (int n : {1, 2, 3, 4, 6, 8, 12, 16, 24}) add([n](Shape& s) { s.level = n; });
+      s.level = n;
       break;
     case ShapeKind::Cube:
     case ShapeKind::Mesh:
       break;
   }
+  return s;
+}
+
+}  // namespace
+
+std::vector<Shape> tessellationLadder(const Shape& shape) {
+  std::vector<Shape> ladder;
+  for (int n : ladderParameters(shape.kind)) ladder.push_back(withLadderParameter(shape, n));
   return ladder;
 }
 
 std::vector<Shape> autoTessellationCandidates(const Shape& shape) {
-  const std::vector<Shape> ladder = tessellationLadder(shape);
-  if (ladder.empty()) return ladder;
-  const auto parameter = [&](const Shape& s) {
-    switch (s.kind) {
-      case ShapeKind::Sphere:
-        return s.segments;
-      case ShapeKind::Torus:
-        return s.minorSegments;
-      case ShapeKind::Plane:
-        return s.divisions;
-      default:
-        return s.level;
-    }
-  };
-  const auto withParameter = [&](int n) {
-    Shape s = shape;
-    switch (s.kind) {
-      case ShapeKind::Sphere:
-        s.segments = n, s.rings = n / 2;
-        break;
-      case ShapeKind::Torus:
-        s.minorSegments = n, s.majorSegments = 2 * n;
-        break;
-      case ShapeKind::Plane:
-        s.divisions = n;
-        break;
-      default:
-        s.level = n;
-        break;
-    }
-    return s;
-  };
+  std::vector<int> values = ladderParameters(shape.kind);
+  if (values.empty()) return {};
   // Spheres keep an even segment count (rings = segments / 2).
   const int step = shape.kind == ShapeKind::Sphere ? 2 : 1;
-  const int last = parameter(ladder.back());
-  std::vector<int> values;
-  for (const Shape& rung : ladder) values.push_back(parameter(rung));
-  for (int n = parameter(ladder.front()); n < last;) {
+  const int last = values.back();
+  for (int n = values.front(); n < last;) {
     values.push_back(n);
     int next = static_cast<int>(std::lround(n * 1.08 / step)) * step;
     n = std::max(n + step, next);
@@ -235,7 +226,7 @@ std::vector<Shape> autoTessellationCandidates(const Shape& shape) {
   std::sort(values.begin(), values.end());
   values.erase(std::unique(values.begin(), values.end()), values.end());
   std::vector<Shape> candidates;
-  for (int n : values) candidates.push_back(withParameter(n));
+  for (int n : values) candidates.push_back(withLadderParameter(shape, n));
   return candidates;
 }
 
@@ -372,13 +363,12 @@ const AutoModel& fittedAutoModel() {
 namespace {
 
 AutoCandidate measureCandidate(const Scene& scene, const Object& object, const Shape& shape,
-                               std::shared_ptr<const Mesh> mesh, int width, int height,
-                               const Mesh* finest) {
+                               std::shared_ptr<const Mesh> mesh, int width, int height) {
   AutoCandidate c{shape, std::move(mesh), {}, false};
   Object candidate = object;  // the estimate reads the tessellation from the shape
   candidate.shape = shape;
   candidate.mesh = c.mesh;
-  c.features = measureFeatures(scene, candidate, *c.mesh, width, height, finest);
+  c.features = measureFeatures(scene, candidate, *c.mesh, width, height);
   return c;
 }
 
@@ -386,8 +376,7 @@ AutoCandidate measureCandidate(const Scene& scene, const Object& object, const S
 // results are the same as one after the other (each measurement reads only const data).
 std::vector<AutoCandidate> measureBatch(const Scene& scene, const Object& object,
                                         const std::vector<Shape>& shapes, std::size_t first,
-                                        std::size_t count, int width, int height,
-                                        const Mesh* finest) {
+                                        std::size_t count, int width, int height) {
   std::vector<AutoCandidate> batch(count);
   std::vector<std::exception_ptr> failures(count);
   std::atomic<std::size_t> next{0};
@@ -395,7 +384,7 @@ std::vector<AutoCandidate> measureBatch(const Scene& scene, const Object& object
     for (std::size_t k = next++; k < count; k = next++) {
       try {
         const Shape& shape = shapes[first + k];
-        batch[k] = measureCandidate(scene, object, shape, buildMesh(shape), width, height, finest);
+        batch[k] = measureCandidate(scene, object, shape, buildMesh(shape), width, height);
       } catch (...) {
         failures[k] = std::current_exception();
       }
@@ -438,17 +427,15 @@ std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t index,
   if (ladder.empty()) {
     if (object.mesh) {
       candidates.push_back(
-          measureCandidate(scene, object, object.shape, object.mesh, width, height, nullptr));
+          measureCandidate(scene, object, object.shape, object.mesh, width, height));
       candidates.back().swept = true;
     }
     return candidates;
   }
-  const std::shared_ptr<const Mesh> finest = buildMesh(ladder.back());
   const std::vector<Shape> shapes = autoTessellationCandidates(object.shape);
   for (std::size_t first = 0; first < shapes.size();) {
     const std::size_t count = std::min(measuringThreads(), shapes.size() - first);
-    for (AutoCandidate& c :
-         measureBatch(scene, object, shapes, first, count, width, height, finest.get())) {
+    for (AutoCandidate& c : measureBatch(scene, object, shapes, first, count, width, height)) {
       c.swept = isSwept(ladder, c.shape);
       candidates.push_back(std::move(c));
       // Finer than half a pixel per edge draws the same image at a higher cost.
@@ -506,7 +493,6 @@ std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int h
     // As autoCandidates, but coarse to fine only while a finer candidate can still be cheaper.
     // Measured a batch at a time (one candidate per core), then read in order; a batch may
     // measure a few candidates past the stop, which are dropped.
-    const std::shared_ptr<const Mesh> finest = buildMesh(ladder.back());
     std::vector<Shape> shapes;
     for (const Shape& shape : autoTessellationCandidates(object.shape)) {
       if (model.betweenRungs || isSwept(ladder, shape)) shapes.push_back(shape);
@@ -516,8 +502,7 @@ std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int h
     bool haveBest = false, stop = false;
     for (std::size_t first = 0; first < shapes.size() && !stop;) {
       const std::size_t count = std::min(measuringThreads(), shapes.size() - first);
-      for (AutoCandidate& c :
-           measureBatch(scene, object, shapes, first, count, width, height, finest.get())) {
+      for (AutoCandidate& c : measureBatch(scene, object, shapes, first, count, width, height)) {
         c.swept = isSwept(ladder, c.shape);
         candidates.push_back(std::move(c));
         const AutoFeatures& f = candidates.back().features;
