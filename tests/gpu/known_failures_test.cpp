@@ -39,17 +39,16 @@ double peakBlue(const oracle::RayCastImage& truth) {
 
 using KnownFailures = GpuTest;
 
-// The teapot at `level`, scaled by 0.45 and lowered by `drop`, in the lecture's material.
-Object teapotObject(int level, float drop, float shininess) {
-  Object teapot;
-  teapot.name = "teapot";
-  teapot.shape.kind = ShapeKind::Teapot;
-  teapot.shape.level = level;
-  teapot.mesh = buildMesh(teapot.shape);
-  teapot.model = glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, drop, 0.0f}), glm::vec3(0.45f));
-  teapot.material = lectureMaterial();
-  teapot.material.shininess = shininess;
-  return teapot;
+// The lecture's material with another shininess.
+Material shiny(float shininess) {
+  Material m = lectureMaterial();
+  m.shininess = shininess;
+  return m;
+}
+
+// The teapot scaled by 0.45 and lowered by `drop`.
+glm::mat4 teapotPlacement(float drop) {
+  return glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, drop, 0.0f}), glm::vec3(0.45f));
 }
 
 // A 12-segment sphere under the lecture's light, shininess 100: the highlight falls between
@@ -182,22 +181,14 @@ TEST_F(KnownFailures, TheAutomaticChoicesEstimateFollowsTheMeasuredError) {
     Scene s;
     s.camera.position = {0.5f, 2.0f, 3.0f};
     s.lights.push_back(pointLight({-1.5f, 2.5f, 1.5f}));
-    Object torus;
-    torus.shape.kind = ShapeKind::Torus;
-    torus.shape.minorRadius = 0.3f;
-    torus.shape.minorSegments = minor;
-    torus.shape.majorSegments = 2 * minor;
-    torus.mesh = buildMesh(torus.shape);
-    torus.material = lectureMaterial();
-    torus.material.shininess = 25.0f;
-    s.objects.push_back(torus);
+    s.objects.push_back(torusObject(1.0f, 0.3f, 2 * minor, minor, shiny(25.0f)));
     cases.push_back({s, "torus"});
   }
   for (int level : {6, 12}) {
     Scene s;
     s.camera.position = {-1.0f, 1.2f, 3.5f};
     s.lights.push_back(directionalLight({0.3f, 1.0f, 0.8f}));
-    s.objects.push_back(teapotObject(level, -0.5f, 60.0f));
+    s.objects.push_back(teapotObject(level, shiny(60.0f), teapotPlacement(-0.5f)));
     cases.push_back({s, "teapot"});
   }
   const int size = 128;
@@ -239,14 +230,7 @@ TEST_F(KnownFailures, AutomaticChoiceKeepsItsToleranceOnHeldOutScenes) {
     Scene s;
     s.camera.position = {0.0f, 1.5f, 3.5f};
     s.lights.push_back(directionalLight({-0.4f, 1.0f, 0.6f}));
-    Object torus;
-    torus.name = "torus";
-    torus.shape.kind = ShapeKind::Torus;
-    torus.shape.minorRadius = 0.35f;
-    torus.mesh = buildMesh(torus.shape);
-    torus.material = lectureMaterial();
-    torus.material.shininess = 20.0f;
-    s.objects.push_back(torus);
+    s.objects.push_back(torusObject(1.0f, 0.35f, 48, 24, shiny(20.0f)));
     scenes.push_back(s);
   }
   {
@@ -257,16 +241,14 @@ TEST_F(KnownFailures, AutomaticChoiceKeepsItsToleranceOnHeldOutScenes) {
     spot.spotCutoffDegrees = 30.0f;
     spot.spotExponent = 4.0f;
     s.lights.push_back(spot);
-    Material m = lectureMaterial();
-    m.shininess = 30.0f;
-    s.objects.push_back(planeObject(3.0f, 1, m));
+    s.objects.push_back(planeObject(3.0f, 1, shiny(30.0f)));
     scenes.push_back(s);
   }
   {
     Scene s;
     s.camera.position = {1.0f, 1.5f, 4.0f};
     s.lights.push_back(pointLight({3.0f, 3.0f, 3.0f}));
-    s.objects.push_back(teapotObject(8, -0.6f, 15.0f));
+    s.objects.push_back(teapotObject(8, shiny(15.0f), teapotPlacement(-0.6f)));
     scenes.push_back(s);
   }
   const int size = 96;

@@ -23,13 +23,9 @@ TEST_P(ThreeMethods, CoarseTeapotMatchesReference) {
   scene.camera.position = {0.0f, 3.5f, 7.0f};
   scene.camera.target = {0.0f, 1.2f, 0.0f};
   scene.lights.push_back(pointLight({4.0f, 6.0f, 5.0f}));
-  Object teapot;
-  teapot.shape.kind = ShapeKind::Teapot;
-  teapot.shape.level = 4;
-  teapot.mesh = buildMesh(teapot.shape);
-  teapot.material = lectureMaterial();
-  teapot.material.shininess = 30.0f;
-  scene.objects.push_back(teapot);
+  Material material = lectureMaterial();
+  material.shininess = 30.0f;
+  scene.objects.push_back(teapotObject(4, material));
   renderAndCompare(scene, 160, 120, GetParam());
 }
 

@@ -44,16 +44,9 @@ TEST_F(GpuTest, Phong256SegmentSphereMatchesTheTrueSurface) {
 
 TEST_F(GpuTest, PhongFineTorusMatchesTheTrueSurface) {
   Scene scene = lectureSphereScene(8);
-  Object torus;
-  torus.shape.kind = ShapeKind::Torus;
-  torus.shape.majorRadius = 0.8f;
-  torus.shape.minorRadius = 0.3f;
-  torus.shape.majorSegments = 384;
-  torus.shape.minorSegments = 192;
-  torus.mesh = buildMesh(torus.shape);
-  torus.material = lectureMaterial();
-  torus.model = glm::rotate(glm::mat4(1.0f), glm::radians(60.0f), glm::vec3(1, 0, 0));
-  scene.objects[0] = torus;
+  scene.objects[0] =
+      torusObject(0.8f, 0.3f, 384, 192, lectureMaterial(),
+                  glm::rotate(glm::mat4(1.0f), glm::radians(60.0f), glm::vec3(1, 0, 0)));
   const Image image = render(scene, 192, 192, ShadingMethod::Phong, OutputFormat::Rgba32F);
   const TrueSurfaceError error = againstRayCast(image, oracle::rayCast(scene, 192, 192));
   EXPECT_GT(error.pixels, 5000);

@@ -77,6 +77,34 @@ inline Object planeObject(float size, int divisions, const Material& material,
   return object;
 }
 
+inline Object torusObject(float majorRadius, float minorRadius, int majorSegments,
+                          int minorSegments, const Material& material = lectureMaterial(),
+                          glm::mat4 model = glm::mat4(1.0f)) {
+  Object object;
+  object.name = "torus";
+  object.shape.kind = ShapeKind::Torus;
+  object.shape.majorRadius = majorRadius;
+  object.shape.minorRadius = minorRadius;
+  object.shape.majorSegments = majorSegments;
+  object.shape.minorSegments = minorSegments;
+  object.mesh = buildMesh(object.shape);
+  object.material = material;
+  object.model = model;
+  return object;
+}
+
+inline Object teapotObject(int level, const Material& material = lectureMaterial(),
+                           glm::mat4 model = glm::mat4(1.0f)) {
+  Object object;
+  object.name = "teapot";
+  object.shape.kind = ShapeKind::Teapot;
+  object.shape.level = level;
+  object.mesh = buildMesh(object.shape);
+  object.material = material;
+  object.model = model;
+  return object;
+}
+
 inline Object meshObject(Mesh mesh, const Material& material, glm::mat4 model = glm::mat4(1.0f)) {
   Object object;
   object.name = "mesh";
