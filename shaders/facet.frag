@@ -1,27 +1,40 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// The one fragment shader: picks the flat or Gouraud colour by facing, or runs the equation
-// per fragment for Phong.
+// The one fragment shader, compiled once per interface like facet.vert: picks the flat or
+// Gouraud colour by facing, or runs the equation per fragment for Phong. With
+// FACET_PACKED_SLOTS > 0 (Phong's usual variant) it reads no uniform block at all.
+#define FACET_FRAGMENT_STAGE 1
 
 #include "lighting.glsl"
 
-// Two smooth slots shared by the methods (lavapipe interpolates every declared input, so fewer
-// is faster): Gouraud's front and back colours, or Phong's eye-space position and normal.
-layout(location = 0) in vec4 smooth0;  // Gouraud: front colour. Phong: position (xyz)
-layout(location = 1) in vec4 smooth1;  // Gouraud: back colour.  Phong: normal (xyz)
-layout(location = 2) flat in vec4 flatFront;
-layout(location = 3) flat in vec4 flatBack;
+#if FACET_IO_METHOD == 0
+layout(location = 0) flat in vec4 flatFront;
+#if FACET_IO_TWO_SIDED
+layout(location = 1) flat in vec4 flatBack;
+#endif
+#elif FACET_IO_METHOD == 1
+layout(location = 0) in vec4 colorFront;
+#if FACET_IO_TWO_SIDED
+layout(location = 1) in vec4 colorBack;
+#endif
+#else
+layout(location = 0) in vec3 eyePosition;
+layout(location = 1) in vec3 eyeNormal;
+#endif
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
+#if FACET_IO_METHOD == 0 && FACET_IO_TWO_SIDED
+  outColor = gl_FrontFacing ? flatFront : flatBack;
+#elif FACET_IO_METHOD == 0
+  outColor = flatFront;
+#elif FACET_IO_METHOD == 1 && FACET_IO_TWO_SIDED
+  outColor = gl_FrontFacing ? colorFront : colorBack;
+#elif FACET_IO_METHOD == 1
+  outColor = colorFront;
+#else
   bool back = TWO_SIDED && !gl_FrontFacing;
-  if (METHOD == METHOD_FLAT) {
-    outColor = back ? flatBack : flatFront;
-  } else if (METHOD == METHOD_GOURAUD) {
-    outColor = back ? smooth1 : smooth0;
-  } else {
-    outColor = back ? shade(smooth0.xyz, -smooth1.xyz, object.back)
-                    : shade(smooth0.xyz, smooth1.xyz, object.front);
-  }
+  outColor = back ? shade(eyePosition, -eyeNormal, true) : shade(eyePosition, eyeNormal, false);
+#endif
 }

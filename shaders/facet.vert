@@ -1,11 +1,17 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// The one vertex shader. Vertices are pulled from storage buffers: Gouraud and Phong draw
-// indexed (gl_VertexIndex is the vertex), flat draws non-indexed (gl_VertexIndex is the corner,
-// and the shader reads its whole triangle to get the geometric normal and the centroid).
+// The one vertex shader. The build compiles it once per interface (shaders/CMakeLists.txt), so
+// that each method passes on only what its fragment stage reads: lavapipe stores and sets up
+// every declared varying of every triangle, used or not.
+//   FACET_IO_METHOD     0 flat, 1 Gouraud, 2 Phong (the METHOD constant picks the same code)
+//   FACET_IO_TWO_SIDED  flat and Gouraud: the back colour is an output
+//   FACET_PACKED_SLOTS  Phong: the flat outputs carrying the fragment stage's data (0: none)
+//   FACET_PULL          flat on GPUs: the triangle is pulled from storage buffers (no attributes)
+// Everything else reads the mesh through vertex attributes (location 0 position, 1 normal).
 
 #include "lighting.glsl"
 
+#if FACET_PULL
 struct Vertex {
   vec4 position;
   vec4 normal;
@@ -16,44 +22,69 @@ layout(std430, set = 1, binding = 0) readonly buffer VertexBuffer {
 layout(std430, set = 1, binding = 1) readonly buffer IndexBuffer {
   uint indices[];
 };
+#else
+layout(location = 0) in vec4 inPosition;  // w = 1
+layout(location = 1) in vec4 inNormal;    // w = 0
+#endif
 
-layout(location = 0) out vec4 smooth0;  // Gouraud: front colour. Phong: eye-space position
-layout(location = 1) out vec4 smooth1;  // Gouraud: back colour.  Phong: eye-space normal
-layout(location = 2) flat out vec4 flatFront;  // flat
-layout(location = 3) flat out vec4 flatBack;   // flat, two-sided
+#if FACET_IO_METHOD == 0 && FACET_PULL
+layout(location = 0) flat out vec4 flatFront;
+#if FACET_IO_TWO_SIDED
+layout(location = 1) flat out vec4 flatBack;
+#endif
+#elif FACET_IO_METHOD == 0
+layout(location = 0) out vec4 eyePosition;  // to flat.geom
+#elif FACET_IO_METHOD == 1
+layout(location = 0) out vec4 colorFront;
+#if FACET_IO_TWO_SIDED
+layout(location = 1) out vec4 colorBack;
+#endif
+#else
+layout(location = 0) out vec3 eyePosition;
+layout(location = 1) out vec3 eyeNormal;
+#if FACET_PACKED_SLOTS > 0
+layout(location = 2) flat out vec4 packedOut[FACET_PACKED_SLOTS];
+#endif
+#endif
 
 void main() {
-    if (METHOD == METHOD_FLAT && FLAT_IN_GEOMETRY_STAGE) {
-    smooth0 = object.modelView * vertices[gl_VertexIndex].position;  // to flat.geom
-    gl_Position = frame.projection * smooth0;
-  } else if (METHOD == METHOD_FLAT) {
-    uint corner = uint(gl_VertexIndex);
-    uint first = corner - corner % 3u;
-    vec3 p0 = (object.modelView * vertices[indices[first]].position).xyz;
-    vec3 p1 = (object.modelView * vertices[indices[first + 1u]].position).xyz;
-    vec3 p2 = (object.modelView * vertices[indices[first + 2u]].position).xyz;
-    // The geometric normal, scaled to |n| = sin(corner angle) so that the zero-length test in
-    // shade() means "degenerate triangle", whatever the triangle's size.
-    vec3 e1 = p1 - p0;
-    vec3 e2 = p2 - p0;
-    float scale = length(e1) * length(e2);
-    vec3 n = scale > 0.0 ? cross(e1, e2) / scale : vec3(0.0);
-    vec3 center = (p0 + p1 + p2) / 3.0;
-    flatFront = shade(center, n, object.front);
-    flatBack = TWO_SIDED ? shade(center, -n, object.back) : flatFront;
-    vec3 p = corner == first ? p0 : (corner == first + 1u ? p1 : p2);
-    gl_Position = frame.projection * vec4(p, 1.0);
-  } else {
-    Vertex v = vertices[gl_VertexIndex];
-    vec3 p = (object.modelView * v.position).xyz;
-    vec3 n = mat3(object.normalMatrix) * v.normal.xyz;
-    if (METHOD == METHOD_GOURAUD) {
-      smooth0 = shade(p, n, object.front);
-      smooth1 = TWO_SIDED ? shade(p, -n, object.back) : smooth0;
-    } else {
-      smooth0 = vec4(p, 1.0);
-      smooth1 = vec4(n, 0.0);
-    }
-    gl_Position = frame.projection * vec4(p, 1.0);
-  }
+#if FACET_IO_METHOD == 0 && FACET_PULL
+  uint corner = uint(gl_VertexIndex);
+  uint first = corner - corner % 3u;
+  vec3 p0 = (object.modelView * vertices[indices[first]].position).xyz;
+  vec3 p1 = (object.modelView * vertices[indices[first + 1u]].position).xyz;
+  vec3 p2 = (object.modelView * vertices[indices[first + 2u]].position).xyz;
+  // The geometric normal, scaled to |n| = sin(corner angle) so that the zero-length test in
+  // shade() means "degenerate triangle", whatever the triangle's size.
+  vec3 e1 = p1 - p0;
+  vec3 e2 = p2 - p0;
+  float scale = length(e1) * length(e2);
+  vec3 n = scale > 0.0 ? cross(e1, e2) / scale : vec3(0.0);
+  vec3 center = (p0 + p1 + p2) / 3.0;
+  flatFront = shade(center, n, false);
+#if FACET_IO_TWO_SIDED
+  flatBack = shade(center, -n, true);
+#endif
+  vec3 p = corner == first ? p0 : (corner == first + 1u ? p1 : p2);
+  gl_Position = frame.projection * vec4(p, 1.0);
+#elif FACET_IO_METHOD == 0
+  eyePosition = object.modelView * inPosition;
+  gl_Position = frame.projection * eyePosition;
+#else
+  vec3 p = (object.modelView * inPosition).xyz;
+  vec3 n = mat3(object.normalMatrix) * inNormal.xyz;
+#if FACET_IO_METHOD == 1
+  colorFront = shade(p, n, false);
+#if FACET_IO_TWO_SIDED
+  colorBack = shade(p, -n, true);
+#endif
+#else
+  eyePosition = p;
+  eyeNormal = n;
+#if FACET_PACKED_SLOTS > 0
+  for (uint s = 0u; s < packedSlotCount(); ++s) packedOut[s] = object.packed[s];
+#endif
+#endif
+  gl_Position = frame.projection * vec4(p, 1.0);
+#endif
 }

@@ -3,24 +3,20 @@
 // The flat variant's geometry stage (FlatStrategy::GeometryStage, the automatic choice on CPU
 // devices): it sees the whole triangle, so it computes the geometric normal and the centroid
 // and shades once per triangle. On GPUs the vertex shader pulls the triangle instead
-// (facet.vert); docs/BENCHMARKS.md has the measurements.
+// (facet.vert with FACET_PULL); docs/BENCHMARKS.md has the measurements. Compiled once per
+// FACET_IO_TWO_SIDED, matching the flat fragment interface.
 
 #include "lighting.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 
-// The vertex shader's whole output interface (only the position is used here).
-layout(location = 0) in vec4 eyePositionIn[];  // smooth0 of facet.vert
-layout(location = 1) in vec4 smooth1In[];
-layout(location = 2) flat in vec4 flatFrontIn[];
-layout(location = 3) flat in vec4 flatBackIn[];
+layout(location = 0) in vec4 eyePositionIn[];
 
-// The fragment shader's whole input interface, so that every input it declares is produced.
-layout(location = 0) out vec4 smooth0;
-layout(location = 1) out vec4 smooth1;
-layout(location = 2) flat out vec4 flatFront;
-layout(location = 3) flat out vec4 flatBack;
+layout(location = 0) flat out vec4 flatFront;
+#if FACET_IO_TWO_SIDED
+layout(location = 1) flat out vec4 flatBack;
+#endif
 
 void main() {
   vec3 p0 = eyePositionIn[0].xyz;
@@ -29,13 +25,16 @@ void main() {
   float scale = length(e1) * length(e2);
   vec3 n = scale > 0.0 ? cross(e1, e2) / scale : vec3(0.0);
   vec3 center = (p0 + eyePositionIn[1].xyz + eyePositionIn[2].xyz) / 3.0;
-  vec4 front = shade(center, n, object.front);
-  vec4 back = TWO_SIDED ? shade(center, -n, object.back) : front;
+  vec4 front = shade(center, n, false);
+#if FACET_IO_TWO_SIDED
+  vec4 back = shade(center, -n, true);
+#endif
   for (int i = 0; i < 3; ++i) {
     gl_Position = gl_in[i].gl_Position;
-    smooth0 = smooth1 = vec4(0.0);
     flatFront = front;
+#if FACET_IO_TWO_SIDED
     flatBack = back;
+#endif
     EmitVertex();
   }
   EndPrimitive();

@@ -37,13 +37,17 @@ struct FrameData {  // std140 uniform block
 };
 static_assert(sizeof(FrameData) == 64 + 16 + 112 * kMaxLights);
 
+// The Phong fragment stage's flat inputs (fragment_packing.hpp); MAX_PACKED_SLOTS in GLSL.
+constexpr std::uint32_t kMaxPackedSlots = 30;
+
 struct ObjectData {  // std140 dynamic uniform buffer, one aligned slot per object
   glm::mat4 modelView;
   glm::mat4 normalMatrix;
   MaterialData front;
   MaterialData back;
+  glm::vec4 packed[kMaxPackedSlots];  // filled for Phong draws whose layout fits
 };
-static_assert(sizeof(ObjectData) == 128 + 160);
+static_assert(sizeof(ObjectData) == 128 + 160 + 16 * kMaxPackedSlots);
 
 struct Vertex {
   glm::vec4 position;

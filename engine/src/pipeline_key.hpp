@@ -23,12 +23,15 @@ struct PipelineKey {
   std::uint32_t flatInGeometryStage = 0;  // spec constant 5; adds flat.geom to the pipeline
   std::uint32_t lightAttenuated = 0;      // spec constant 6: bit i when light i attenuates
   std::uint32_t lightGltfFalloff = 0;     // spec constant 7: bit i when light i uses glTF's falloff
+  // Phong: the size of the flat-input array carrying the fragment stage's data (0: the fragment
+  // stage reads the uniform blocks). Picks the shader modules, not a constant.
+  std::uint32_t packedSlots = 0;
 
   bool operator==(const PipelineKey& other) const {
     return std::memcmp(this, &other, sizeof(PipelineKey)) == 0;
   }
 };
-static_assert(sizeof(PipelineKey) == 11 * sizeof(std::uint32_t), "PipelineKey must not pad");
+static_assert(sizeof(PipelineKey) == 12 * sizeof(std::uint32_t), "PipelineKey must not pad");
 
 struct PipelineKeyHash {
   std::size_t operator()(const PipelineKey& key) const noexcept {

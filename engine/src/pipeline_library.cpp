@@ -2,13 +2,12 @@
 
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 
 #include "gpu_layout.hpp"
 #include "vk/check.hpp"
 
-#include "facet_shaders/facet_frag.h"
-#include "facet_shaders/facet_vert.h"
-#include "facet_shaders/flat_geom.h"
+#include "facet_shaders/variants.h"
 
 namespace facet {
 namespace {
@@ -40,10 +39,6 @@ PipelineLibrary::PipelineLibrary(const vk::Context& context, bool geometryStage)
                     (geometryStage ? VkShaderStageFlags{VK_SHADER_STAGE_GEOMETRY_BIT}
                                    : VkShaderStageFlags{0})) {
   VkDevice device = context.device();
-  vertex_ = makeModule(device, facet_facet_vert_spv, sizeof(facet_facet_vert_spv));
-  fragment_ = makeModule(device, facet_facet_frag_spv, sizeof(facet_facet_frag_spv));
-  if (geometryStage)
-    geometry_ = makeModule(device, facet_flat_geom_spv, sizeof(facet_flat_geom_spv));
 
   const VkShaderStageFlags both = sharedStages_;
   frameSetLayout_ =
@@ -74,7 +69,17 @@ VkPipeline PipelineLibrary::get(const PipelineKey& key, bool* created) {
   return pipelines_.emplace(key, build(key)).first->second.get();
 }
 
-vk::Pipeline PipelineLibrary::build(const PipelineKey& key) const {
+VkShaderModule PipelineLibrary::module(const std::string& name) {
+  auto found = modules_.find(name);
+  if (found != modules_.end()) return found->second.get();
+  for (const shaders::Variant& variant : shaders::kVariants)
+    if (name == variant.name)
+      return modules_.emplace(name, makeModule(context_.device(), variant.code, variant.bytes))
+          .first->second.get();
+  throw std::logic_error("no shader module " + name);
+}
+
+vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
   // Specialization constants 0..7, in the order of shaders/lighting.glsl.
   const std::array<std::uint32_t, 8> constants = {
       key.method,   key.lightCount,          key.lightKinds,      key.twoSided,
@@ -88,22 +93,56 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) const {
   specialization.dataSize = sizeof(constants);
   specialization.pData = constants.data();
 
+  // The modules of this key's interface (shaders/CMakeLists.txt names them).
+  const std::string sided = key.twoSided ? "1" : "0";
+  const bool pull = key.method == 0 && !key.flatInGeometryStage;
+  std::string vertexName;
+  std::string fragmentName;
+  switch (key.method) {
+    case 0:
+      vertexName = pull ? "vert_flat_pull_" + sided : "vert_flat";
+      fragmentName = "frag_flat_" + sided;
+      break;
+    case 1:
+      vertexName = "vert_gouraud_" + sided;
+      fragmentName = "frag_gouraud_" + sided;
+      break;
+    default:
+      vertexName = "vert_phong_" + std::to_string(key.packedSlots);
+      fragmentName = "frag_phong_" + std::to_string(key.packedSlots);
+      break;
+  }
   std::array<VkPipelineShaderStageCreateInfo, 3> stages{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vertex_.get();
+  stages[0].module = module(vertexName);
   stages[0].pName = "main";
   stages[0].pSpecializationInfo = &specialization;
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = fragment_.get();
-  stages[2] = stages[0];
-  stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
-  stages[2].module = geometry_.get();
+  stages[1].module = module(fragmentName);
+  if (key.flatInGeometryStage) {
+    stages[2] = stages[0];
+    stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
+    stages[2].module = module("geom_flat_" + sided);
+  }
 
-  // Vertices are pulled from storage buffers: no vertex input state.
+  // Vertices come through attributes (gpu::Vertex), except where flat pulls its triangle from
+  // storage buffers: attributes let lavapipe fetch only the vertices the indices name.
+  const VkVertexInputBindingDescription binding{0, sizeof(gpu::Vertex),
+                                                VK_VERTEX_INPUT_RATE_VERTEX};
+  const std::array<VkVertexInputAttributeDescription, 2> attributes = {{
+      {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, position)},
+      {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, normal)},
+  }};
   VkPipelineVertexInputStateCreateInfo vertexInput{
       VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  if (!pull) {
+    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.pVertexBindingDescriptions = &binding;
+    vertexInput.vertexAttributeDescriptionCount = static_cast<std::uint32_t>(attributes.size());
+    vertexInput.pVertexAttributeDescriptions = attributes.data();
+  }
   VkPipelineInputAssemblyStateCreateInfo assembly{
       VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;

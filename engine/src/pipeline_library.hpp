@@ -1,7 +1,9 @@
-// Builds graphics pipelines on demand from a PipelineKey and keeps them: the shader pair is one
-// vertex and one fragment module; each key's specialization constants pick the variant.
+// Builds graphics pipelines on demand from a PipelineKey and keeps them. The shader set is
+// compiled once per varying interface (shaders/CMakeLists.txt); the key picks the modules and
+// its specialization constants pick the variant inside them.
 #pragma once
 
+#include <string>
 #include <unordered_map>
 
 #include "pipeline_key.hpp"
@@ -25,13 +27,13 @@ class PipelineLibrary {
   VkShaderStageFlags sharedStages() const { return sharedStages_; }
 
  private:
-  vk::Pipeline build(const PipelineKey& key) const;
+  vk::Pipeline build(const PipelineKey& key);
+  // The module compiled as `name` (facet_shaders/variants.h), created on first use.
+  VkShaderModule module(const std::string& name);
 
   const vk::Context& context_;
   VkShaderStageFlags sharedStages_;
-  vk::ShaderModule vertex_;
-  vk::ShaderModule fragment_;
-  vk::ShaderModule geometry_;               // flat.geom, for FlatStrategy::GeometryStage only
+  std::unordered_map<std::string, vk::ShaderModule> modules_;
   vk::DescriptorSetLayout frameSetLayout_;  // set 0: frame uniforms, object storage buffer
   vk::DescriptorSetLayout meshSetLayout_;   // set 1: vertex and index storage buffers
   vk::PipelineLayout layout_;

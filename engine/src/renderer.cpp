@@ -6,13 +6,19 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "facet/errors.hpp"
+#include "fragment_packing.hpp"
 #include "gpu_layout.hpp"
 #include "pipeline_library.hpp"
 #include "renderer_internal.hpp"
@@ -74,6 +80,11 @@ struct GpuMesh {
   vk::Buffer indices;
   std::uint32_t indexCount = 0;
   VkDescriptorSet set = VK_NULL_HANDLE;
+  // isClosedOutward(mesh), checked once at upload, and a sphere around the positions: what the
+  // automatic culling of hidden back faces needs (hiddenFacesCulled).
+  bool closed = false;
+  glm::vec3 boundsCenter{0.0f};
+  float boundsRadius = 0.0f;
 };
 
 // Offscreen colour + depth targets and the host buffer the colour is copied into.
@@ -108,6 +119,34 @@ struct DrawItem {
   PipelineKey key;
 };
 
+// True when none of the object's back faces can be seen, so culling them leaves every pixel as
+// it is: the mesh is closed with outward winding, the object is opaque, and the whole bounding
+// sphere lies beyond the near plane (so the camera is outside the mesh and nothing of it is
+// clipped away). Every ray from the camera then meets a front face before any back face.
+bool hiddenFacesCulled(const Object& object, const GpuMesh& mesh, const glm::mat4& modelView,
+                       const Camera& camera) {
+  if (!mesh.closed || object.cull != CullMode::None || object.translucent()) return false;
+  const glm::mat3 linear(modelView);
+  const float scale = std::max({glm::length(linear[0]), glm::length(linear[1]),
+                                glm::length(linear[2])});
+  const glm::vec4 center = modelView * glm::vec4(mesh.boundsCenter, 1.0f);
+  const float nearest = -center.z - mesh.boundsRadius * scale * 1.0001f;
+  return std::isfinite(nearest) && nearest > camera.nearPlane * 1.0001f;
+}
+
+// The rasterizer's bins are freed and allocated again every frame: with glibc's defaults large
+// blocks go back to the kernel (mmap threshold, heap trim) and are faulted in again next frame.
+// Keep them in the process instead (docs/BENCHMARKS.md, "Allocator"). Once per process.
+void keepAllocatorMemory() {
+#if defined(__GLIBC__)
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  });
+#endif
+}
+
 }  // namespace
 
 static vk::ContextOptions::Feature geometryShaderWanted(FlatStrategy strategy) {
@@ -138,6 +177,7 @@ struct Renderer::Impl {
                  options.instanceExtensions, options.canPresent}),
         flatStrategy(resolve(options.flatStrategy, context)),
         pipelines(context, flatStrategy == FlatStrategy::GeometryStage) {
+    if (options.keepAllocatorMemory) keepAllocatorMemory();
     if (options.framesInFlight < 1 || options.framesInFlight > kMaxFramesInFlight)
       throw InputError("<renderer options>", "framesInFlight",
                        std::to_string(options.framesInFlight),
@@ -256,13 +296,26 @@ struct Renderer::Impl {
     const VkDeviceSize vertexBytes =
         std::max<VkDeviceSize>(vertices.size() * sizeof(gpu::Vertex), 32);
     const VkDeviceSize indexBytes = std::max<VkDeviceSize>(mesh->indices.size() * 4, 4);
-    gpu.vertices = vk::Buffer(context, vertexBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    gpu.vertices = vk::Buffer(context, vertexBytes,
+                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     gpu.indices = vk::Buffer(context, indexBytes,
                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     if (!vertices.empty())
       gpu.vertices.write(vertices.data(), vertices.size() * sizeof(gpu::Vertex));
     if (!mesh->indices.empty()) gpu.indices.write(mesh->indices.data(), mesh->indices.size() * 4);
     gpu.indexCount = static_cast<std::uint32_t>(mesh->indices.size());
+    gpu.closed = isClosedOutward(*mesh);
+    if (!mesh->positions.empty()) {
+      glm::vec3 low = mesh->positions[0];
+      glm::vec3 high = low;
+      for (const glm::vec3& p : mesh->positions) {
+        low = glm::min(low, p);
+        high = glm::max(high, p);
+      }
+      gpu.boundsCenter = 0.5f * (low + high);
+      for (const glm::vec3& p : mesh->positions)
+        gpu.boundsRadius = std::max(gpu.boundsRadius, glm::length(p - gpu.boundsCenter));
+    }
     gpu.set = allocateSet(pipelines.meshSetLayout());
     setPools[gpu.set] = descriptorPools.back().get();
     writeStorage(gpu.set, 0, gpu.vertices);
@@ -415,7 +468,6 @@ struct Renderer::Impl {
       data.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(modelView)));
       data.front = toGpu(object.material);
       data.back = toGpu(object.backMaterial.value_or(object.material));
-      std::memcpy(objects + i * objectStride, &data, sizeof(data));
 
       PipelineKey key;
       key.method = static_cast<std::uint32_t>(scene.methodFor(object, settings.method));
@@ -435,7 +487,21 @@ struct Renderer::Impl {
                                         flatStrategy == FlatStrategy::GeometryStage
                                     ? 1u
                                     : 0u;
-      DrawItem item{static_cast<std::uint32_t>(i), &upload(object.mesh), key};
+      const GpuMesh& mesh = upload(object.mesh);
+      if (settings.cullHiddenFaces && hiddenFacesCulled(object, mesh, modelView, scene.camera)) {
+        // A mirroring matrix turns the outward faces clockwise on screen: cull the other side.
+        key.cullMode = glm::determinant(glm::mat3(modelView)) < 0.0f ? VK_CULL_MODE_FRONT_BIT
+                                                                     : VK_CULL_MODE_BACK_BIT;
+        ++stats.hiddenFacesCulled;
+      }
+      if (key.method == static_cast<std::uint32_t>(ShadingMethod::Phong)) {
+        const gpu::PackingShape shape{key.lightCount, key.lightKinds,      key.lightAttenuated,
+                                      key.lightGltfFalloff, key.twoSided != 0, key.specular != 0};
+        key.packedSlots = gpu::packedInterfaceSize(gpu::packedSlotCount(shape));
+        if (key.packedSlots != 0) gpu::packFragmentData(shape, frameData, data);
+      }
+      std::memcpy(objects + i * objectStride, &data, sizeof(data));
+      DrawItem item{static_cast<std::uint32_t>(i), &mesh, key};
       slot.meshesInUse.push_back(object.mesh);
       stats.triangles += item.mesh->indexCount / 3;
       if (key.blend)
@@ -497,14 +563,16 @@ struct Renderer::Impl {
       out->height = target.height;
       out->format = target.format;
       const std::size_t values = static_cast<std::size_t>(target.width) * target.height * 4;
+      // One copy from the mapped staging buffer into the caller's storage (assign does not
+      // zero-fill first, as resize + memcpy would).
       if (target.format == OutputFormat::Rgba32F) {
         out->bytes.clear();
-        out->floats.resize(values);
-        std::memcpy(out->floats.data(), target.readback.mapped(), values * sizeof(float));
+        const auto* first = static_cast<const float*>(target.readback.mapped());
+        out->floats.assign(first, first + values);
       } else {
         out->floats.clear();
-        out->bytes.resize(values);
-        std::memcpy(out->bytes.data(), target.readback.mapped(), values);
+        const auto* first = static_cast<const std::uint8_t*>(target.readback.mapped());
+        out->bytes.assign(first, first + values);
       }
       stats.readbackMs = msSince(readStart);
     }
@@ -595,6 +663,9 @@ struct Renderer::Impl {
         // Flat pulls its whole triangle in the vertex shader: one invocation per corner.
         vkCmdDraw(cmd, item.mesh->indexCount, 1, 0, 0);
       } else {
+        const VkBuffer vertexBuffer = item.mesh->vertices.get();
+        const VkDeviceSize zero = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &zero);
         vkCmdBindIndexBuffer(cmd, item.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, item.mesh->indexCount, 1, 0, 0, 0);
       }

@@ -34,6 +34,12 @@ enum class NormalWeighting {
 // triangles contribute nothing; a vertex with no non-degenerate face gets a zero normal.
 void computeVertexNormals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::Unweighted);
 
+// True when the mesh, its positions welded by value, is closed and consistently wound with its
+// front faces outward (positive signed volume): every directed edge of a triangle with three
+// distinct welded corners appears exactly once, and its reverse exactly once. From any point
+// outside such a mesh, every back face lies behind a front face.
+bool isClosedOutward(const Mesh& mesh);
+
 // UV sphere of the given radius at the origin, poles on +-Y, `segments` around and `rings` from
 // pole to pole; (segments + 1) * (rings + 1) vertices, normal = position / radius. This is the
 // "lecture sphere" layout of the peer benchmark.

@@ -48,6 +48,10 @@ struct RendererOptions {
   // constructor throws DeviceError.
   std::vector<std::string> instanceExtensions;
   std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t queueFamily)> canPresent;
+  // glibc only: keep freed heap memory in the process (mallopt M_MMAP_THRESHOLD 64 MiB,
+  // M_TRIM_THRESHOLD 256 MiB) so that lavapipe's per-frame bins are not returned to the kernel
+  // and faulted in again every frame. Process-wide, set by the first renderer that asks.
+  bool keepAllocatorMemory = true;
 };
 
 struct RenderSettings {
@@ -55,6 +59,10 @@ struct RenderSettings {
   int height = 512;
   OutputFormat format = OutputFormat::Rgba8;
   std::optional<ShadingMethod> method;  // overrides every object's method when set
+  // Cull the back faces of objects with culling "none" where they provably cannot be seen
+  // (closed outward-wound mesh, opaque, wholly beyond the near plane): the image is the same,
+  // byte for byte, and the hidden half is never shaded. Off only to measure what it saves.
+  bool cullHiddenFaces = true;
 };
 
 constexpr int kMaxFramesInFlight = 8;
@@ -69,6 +77,7 @@ struct FrameStats {
   double readbackMs = 0.0;
   int pipelinesCreated = 0;
   std::uint64_t triangles = 0;
+  int hiddenFacesCulled = 0;  // objects drawn with their hidden back faces culled
 };
 
 class Renderer;
