@@ -67,6 +67,7 @@ int run(int argc, char** argv) {
   int repeats = 5;
   std::string device;
   facet::FlatStrategy flatStrategy = facet::FlatStrategy::Automatic;
+  bool cullHidden = true;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto next = [&]() -> std::string {
@@ -96,12 +97,18 @@ int run(int argc, char** argv) {
       else
         throw facet::InputError("<command line>", "--flat", strategy,
                                 "expected auto, pull or geometry");
+    } else if (arg == "--cull-hidden") {
+      const std::string value = next();
+      if (value != "on" && value != "off")
+        throw facet::InputError("<command line>", "--cull-hidden", value, "expected on or off");
+      cullHidden = value == "on";
     } else if (arg == "--device") {
       device = next();
     } else if (arg == "-h" || arg == "--help") {
       std::puts(
           "usage: facet_bench [--sizes 512,1024] [--methods flat,gouraud,phong] [--seg 64]"
-          " [--frames 30] [--repeats 5] [--flat auto|pull|geometry] [--device SEL]");
+          " [--frames 30] [--repeats 5] [--flat auto|pull|geometry] [--cull-hidden on|off]"
+          " [--device SEL]");
       return 0;
     } else {
       throw facet::InputError("<command line>", arg, arg, "unknown option");
@@ -125,6 +132,7 @@ int run(int argc, char** argv) {
       facet::RenderSettings settings;
       settings.width = settings.height = size;
       settings.method = *method;
+      settings.cullHiddenFaces = cullHidden;
       const auto firstStart = Clock::now();
       renderer.render(scene, settings);
       const double firstMs =
@@ -147,11 +155,13 @@ int run(int argc, char** argv) {
           "{\"renderer\":\"facet\",\"device\":\"%s\",\"method\":\"%s\",\"flat\":\"%s\","
           "\"size\":%d,"
           "\"triangles\":%llu,\"draw_ms\":%.3f,\"draw_readback_ms\":%.3f,\"first_frame_ms\":%.1f,"
-          "\"pipeline_ms\":%.1f,\"renderer_create_ms\":%.1f,\"frames\":%d,\"repeats\":%d}\n",
+          "\"pipeline_ms\":%.1f,\"renderer_create_ms\":%.1f,\"frames\":%d,\"repeats\":%d,"
+          "\"cull_hidden\":%s}\n",
           renderer.deviceName().c_str(), name.c_str(),
           renderer.flatStrategy() == facet::FlatStrategy::GeometryStage ? "geometry" : "pull", size,
           static_cast<unsigned long long>(renderer.lastFrameStats().triangles), median(drawRuns),
-          median(fullRuns), firstMs, pipelineMs, createMs, frames, repeats);
+          median(fullRuns), firstMs, pipelineMs, createMs, frames, repeats,
+          renderer.lastFrameStats().hiddenFacesCulled > 0 ? "true" : "false");
       std::fflush(stdout);
     }
   }

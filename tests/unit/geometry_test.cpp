@@ -1,5 +1,6 @@
 // Geometry: the procedural shapes are closed where they should be, wound counter-clockwise seen
 // from outside, with unit normals that agree with their faces; the teapot tessellates cleanly.
+#include <utility>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -141,6 +142,37 @@ TEST(VertexNormals, RecomputedSphereNormalsApproachTheTrueNormals) {
         !(std::abs(sphere.positions[i].z) < 1e-5f && sphere.positions[i].x > 0.0f))
       worst = std::max(worst, static_cast<double>(glm::distance(sphere.normals[i], exact[i])));
   EXPECT_LT(worst, 0.01);
+}
+
+// The topology behind the automatic culling of hidden back faces.
+TEST(Geometry, ClosedOutwardMeshesAreRecognised) {
+  EXPECT_TRUE(isClosedOutward(makeUvSphere(64, 32)));  // seam and poles welded
+  EXPECT_TRUE(isClosedOutward(makeUvSphere(3, 2)));
+  EXPECT_TRUE(isClosedOutward(makeTorus(1.0f, 0.25f, 48, 24)));
+  EXPECT_TRUE(isClosedOutward(makeCube(2.0f)));  // 24 vertices: faces share positions only
+  EXPECT_FALSE(isClosedOutward(makePlane(2.0f, 4)));
+  EXPECT_FALSE(isClosedOutward(Mesh{}));
+
+  Mesh holed = makeCube(2.0f);
+  holed.indices.resize(holed.indices.size() - 3);  // one triangle missing
+  EXPECT_FALSE(isClosedOutward(holed));
+
+  Mesh inverted = makeCube(2.0f);
+  for (std::size_t t = 0; t < inverted.indices.size(); t += 3)
+    std::swap(inverted.indices[t + 1], inverted.indices[t + 2]);
+  EXPECT_FALSE(isClosedOutward(inverted));  // closed, but wound inwards
+
+  Mesh flipped = makeCube(2.0f);
+  std::swap(flipped.indices[1], flipped.indices[2]);  // one face wound against its neighbours
+  EXPECT_FALSE(isClosedOutward(flipped));
+
+  Mesh doubled = makeCube(2.0f);  // a face drawn twice: an edge shared by three faces
+  doubled.indices.insert(doubled.indices.end(), doubled.indices.begin(), doubled.indices.begin() + 3);
+  EXPECT_FALSE(isClosedOutward(doubled));
+
+  Mesh broken = makeCube(2.0f);
+  broken.positions[0].x = std::nanf("");
+  EXPECT_FALSE(isClosedOutward(broken));
 }
 
 }  // namespace

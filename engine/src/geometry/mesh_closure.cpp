@@ -1,4 +1,5 @@
 // isClosedOutward: the topology check behind the automatic culling of hidden back faces.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cmath>
@@ -13,39 +14,41 @@ namespace facet {
 namespace {
 
 struct PositionKey {
-  std::array<std::uint32_t, 3> bits;
-  bool operator==(const PositionKey& other) const { return bits == other.bits; }
+  std::array<std::int64_t, 3> cell;
+  bool operator==(const PositionKey& other) const { return cell == other.cell; }
 };
 struct PositionHash {
   std::size_t operator()(const PositionKey& key) const noexcept {
     std::size_t hash = 1469598103934665603ull;
-    for (std::uint32_t b : key.bits) hash = (hash ^ b) * 1099511628211ull;
+    for (std::int64_t c : key.cell) hash = (hash ^ static_cast<std::size_t>(c)) * 1099511628211ull;
     return hash;
   }
 };
-
-PositionKey keyOf(const glm::vec3& p) {
-  PositionKey key{};
-  for (int i = 0; i < 3; ++i) {
-    const float value = p[i] == 0.0f ? 0.0f : p[i];  // -0 and +0 are one position
-    std::memcpy(&key.bits[static_cast<std::size_t>(i)], &value, sizeof(float));
-  }
-  return key;
-}
 
 }  // namespace
 
 bool isClosedOutward(const Mesh& mesh) {
   if (mesh.indices.empty() || mesh.indices.size() % 3 != 0) return false;
+  // Welded on a grid of 2^-20 of the mesh's extent: generated shapes repeat their seam and pole
+  // vertices with rounding differences (sin(2 pi) is not 0), which the rasterizer's sub-pixel
+  // grid cannot tell apart at any image size Facet renders.
+  glm::dvec3 low(mesh.positions.empty() ? glm::vec3(0.0f) : mesh.positions[0]);
+  glm::dvec3 high = low;
+  for (const glm::vec3& p : mesh.positions) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+    low = glm::min(low, glm::dvec3(p));
+    high = glm::max(high, glm::dvec3(p));
+  }
+  const glm::dvec3 size = high - low;
+  const double cell = std::max({size.x, size.y, size.z}) * 0x1p-20;
+  if (!(cell > 0.0)) return false;
   std::unordered_map<PositionKey, std::uint32_t, PositionHash> welded;
   welded.reserve(mesh.positions.size());
   std::vector<std::uint32_t> id(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    if (!std::isfinite(mesh.positions[i].x) || !std::isfinite(mesh.positions[i].y) ||
-        !std::isfinite(mesh.positions[i].z))
-      return false;
-    id[i] = welded.emplace(keyOf(mesh.positions[i]), static_cast<std::uint32_t>(welded.size()))
-                .first->second;
+    const glm::dvec3 q = (glm::dvec3(mesh.positions[i]) - low) / cell;
+    const PositionKey key{{std::llround(q.x), std::llround(q.y), std::llround(q.z)}};
+    id[i] = welded.emplace(key, static_cast<std::uint32_t>(welded.size())).first->second;
   }
 
   std::unordered_set<std::uint64_t> edges;
