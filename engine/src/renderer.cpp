@@ -127,8 +127,8 @@ bool hiddenFacesCulled(const Object& object, const GpuMesh& mesh, const glm::mat
                        const Camera& camera) {
   if (!mesh.closed || object.cull != CullMode::None || object.translucent()) return false;
   const glm::mat3 linear(modelView);
-  const float scale = std::max({glm::length(linear[0]), glm::length(linear[1]),
-                                glm::length(linear[2])});
+  const float scale =
+      std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
   const glm::vec4 center = modelView * glm::vec4(mesh.boundsCenter, 1.0f);
   const float nearest = -center.z - mesh.boundsRadius * scale * 1.0001f;
   return std::isfinite(nearest) && nearest > camera.nearPlane * 1.0001f;
@@ -296,8 +296,9 @@ struct Renderer::Impl {
     const VkDeviceSize vertexBytes =
         std::max<VkDeviceSize>(vertices.size() * sizeof(gpu::Vertex), 32);
     const VkDeviceSize indexBytes = std::max<VkDeviceSize>(mesh->indices.size() * 4, 4);
-    gpu.vertices = vk::Buffer(context, vertexBytes,
-                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    gpu.vertices =
+        vk::Buffer(context, vertexBytes,
+                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     gpu.indices = vk::Buffer(context, indexBytes,
                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     if (!vertices.empty())
@@ -495,7 +496,7 @@ struct Renderer::Impl {
         ++stats.hiddenFacesCulled;
       }
       if (key.method == static_cast<std::uint32_t>(ShadingMethod::Phong)) {
-        const gpu::PackingShape shape{key.lightCount, key.lightKinds,      key.lightAttenuated,
+        const gpu::PackingShape shape{key.lightCount,       key.lightKinds,    key.lightAttenuated,
                                       key.lightGltfFalloff, key.twoSided != 0, key.specular != 0};
         key.packedSlots = gpu::packedInterfaceSize(gpu::packedSlotCount(shape));
         if (key.packedSlots != 0) gpu::packFragmentData(shape, frameData, data);

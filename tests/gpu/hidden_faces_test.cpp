@@ -68,8 +68,8 @@ TEST_P(HiddenFaces, TheTorusIsCulledAndUnchanged) {
 TEST_P(HiddenFaces, TheTeapotIsUnchanged) {
   // The tessellated patch set is not closed (the lid sits in the body's rim), so it is drawn as
   // it always was; the image must be the same either way.
-  const Object teapot = teapotObject(6, lectureMaterial(),
-                                     glm::scale(glm::mat4(1.0f), glm::vec3(0.5f)));
+  const Object teapot =
+      teapotObject(6, lectureMaterial(), glm::scale(glm::mat4(1.0f), glm::vec3(0.5f)));
   expectIdentical(sceneWith(teapot, {0.0f, 1.5f, 3.0f}), isClosedOutward(*teapot.mesh) ? 1 : 0);
 }
 
@@ -107,8 +107,8 @@ TEST_P(HiddenFaces, AnOpenMeshIsNotCulled) {
 TEST_P(HiddenFaces, ACameraInsideOrTooCloseIsNotCulled) {
   Image culled, unculled;
   // Inside the sphere: only its back faces can be seen.
-  Object inside = sphereObject(32, 16, lectureMaterial(),
-                               glm::scale(glm::mat4(1.0f), glm::vec3(4.0f)));
+  Object inside =
+      sphereObject(32, 16, lectureMaterial(), glm::scale(glm::mat4(1.0f), glm::vec3(4.0f)));
   EXPECT_EQ(renderBoth(sceneWith(inside), culled, unculled), 0);
   // Outside, but the near plane cuts the sphere open.
   Scene near = sceneWith(sphereObject(32, 16), {0.0f, 0.0f, 1.05f});

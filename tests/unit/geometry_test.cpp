@@ -1,7 +1,7 @@
 // Geometry: the procedural shapes are closed where they should be, wound counter-clockwise seen
 // from outside, with unit normals that agree with their faces; the teapot tessellates cleanly.
-#include <utility>
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -167,7 +167,8 @@ TEST(Geometry, ClosedOutwardMeshesAreRecognised) {
   EXPECT_FALSE(isClosedOutward(flipped));
 
   Mesh doubled = makeCube(2.0f);  // a face drawn twice: an edge shared by three faces
-  doubled.indices.insert(doubled.indices.end(), doubled.indices.begin(), doubled.indices.begin() + 3);
+  doubled.indices.insert(doubled.indices.end(), doubled.indices.begin(),
+                         doubled.indices.begin() + 3);
   EXPECT_FALSE(isClosedOutward(doubled));
 
   Mesh broken = makeCube(2.0f);

@@ -1,8 +1,8 @@
 // isClosedOutward: the topology check behind the automatic culling of hidden back faces.
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <unordered_map>
 #include <unordered_set>
