@@ -26,6 +26,8 @@ find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIOConfig.cmake names /usr/include/opencv4 even without OpenCV installed, so
 # take OpenImageIO from pkg-config instead.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# PNG output compresses with libdeflate (Debian libdeflate-dev; third_party_notes.md says why).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)

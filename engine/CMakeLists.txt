@@ -14,7 +14,7 @@ target_include_directories(facet_engine PUBLIC include PRIVATE src)
 target_link_libraries(facet_engine
   PUBLIC glm::glm
   PRIVATE facet_warnings facet_shaders Vulkan::Vulkan
-          nlohmann_json::nlohmann_json Threads::Threads facet_tinygltf PNG::PNG
+          nlohmann_json::nlohmann_json Threads::Threads facet_tinygltf PNG::PNG PkgConfig::LIBDEFLATE
           ${CMAKE_DL_LIBS})
 
 # OpenImageIO only in the image module, loaded at run time (src/image_io.cpp), so that programs

@@ -54,6 +54,10 @@ options:
       --progress-interval S  seconds between progress lines (default 10)
   -q, --quiet              errors only (no progress, no summary)
   -v, --verbose            the device, the shader cache and replaced outputs too
+      --measure WHAT       a benchmark of one side of the pipeline; no output is touched:
+                           render (render and read back every job, encode nothing) or encode
+                           (encode and write the first job's image once per job, in a scratch
+                           folder, on the writer threads)
   -h, --help               this text
 
 exit status: 0 every job rendered or already complete; 1 Vulkan/device failure; 2 bad input
@@ -70,6 +74,7 @@ struct Options {
   std::optional<std::string> shaderCache;
   bool overwrite = false;
   bool list = false;
+  facet::batch::Measure measure = facet::batch::Measure::Nothing;
   int writers = 0;
   int framesInFlight = 3;
   std::string device;
@@ -126,6 +131,14 @@ Options parse(int argc, char** argv) {
       o.quiet = true;
     } else if (arg == "-v" || arg == "--verbose") {
       o.verbose = true;
+    } else if (arg == "--measure") {
+      const std::string what = value();
+      if (what == "render")
+        o.measure = facet::batch::Measure::Render;
+      else if (what == "encode")
+        o.measure = facet::batch::Measure::Encode;
+      else
+        badFlag(arg, what, "expected render or encode");
     } else if (!arg.empty() && arg[0] == '-') {
       badFlag(arg, arg, "unknown option (see --help)");
     } else if (o.jobFile) {
@@ -200,6 +213,7 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   runOptions.framesInFlight = options.framesInFlight;
   runOptions.overwrite = options.overwrite;
+  runOptions.measure = options.measure;
   runOptions.validation = options.validation;
   runOptions.device = options.device;
   runOptions.verbose = options.verbose && !options.quiet;

@@ -1,4 +1,5 @@
-// 8-bit PNG through libpng, in the engine itself: the common case of writeImage and readImage,
+// 8-bit PNG in the engine itself: written by Facet's own encoder (row filters here, DEFLATE by
+// libdeflate, which is several times faster than zlib at the same size), read by libpng: the common case of writeImage and readImage,
 // which then needs neither OpenImageIO nor the image module (docs/ARCHITECTURE.md, "Image
 // module"). Every other format, and PNGs this does not handle, go through the module.
 #pragma once
@@ -14,12 +15,14 @@ namespace facet::png {
 struct EncodeOptions {
   bool rgb = false;   // store RGB (alpha dropped) instead of RGBA
   bool srgb = false;  // write sRGB (intent absolute, as OpenImageIO), gAMA and cHRM chunks
-  int compressionLevel = 6;
-  int filterBits = 0;  // libpng's PNG_FILTER_* bits; 0: libpng's adaptive choice
+  int compressionLevel = 6;  // libdeflate's level, 0 (stored) .. 12 (smallest)
+  // libpng's PNG_FILTER_* bits: the filters tried on each row, the cheapest kept by libpng's
+  // heuristic (smallest sum of signed magnitudes); 0: all five (adaptive).
+  int filterBits = 0;
 };
 
-// Encodes `image` (8-bit RGBA, width * height * 4 bytes) in memory. False and `error` set when
-// libpng fails.
+// Encodes `image` (8-bit RGBA, width * height * 4 bytes) in memory. False and `error` set on
+// failure (out of memory, a level outside [0, 12]).
 bool encode(const Image& image, const EncodeOptions& options, std::vector<unsigned char>& out,
             std::string& error);
 

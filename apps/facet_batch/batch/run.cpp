@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <condition_variable>
 #include <deque>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#include <unistd.h>
 
 #include "batch/outputs.hpp"
 #include "facet/errors.hpp"
@@ -27,6 +30,7 @@ class WriterPool {
   struct Task {
     const Job* job;
     Image image;
+    std::filesystem::path path;  // where to write; empty: the job's output
   };
 
   WriterPool(int count, std::size_t capacity, const JobList& list, Progress& progress,
@@ -80,7 +84,7 @@ class WriterPool {
   void write(const Task& task) {
     const Job& job = *task.job;
     try {
-      writeImage(job.output, task.image, job.encoding);
+      writeImage(task.path.empty() ? job.output : task.path, task.image, job.encoding);
     } catch (const std::exception& e) {
       // writeImage names the path; the job file and the job come first.
       progress_.failed(list_.source + ": " + job.label + ": output = " + job.output.string() +
@@ -150,8 +154,9 @@ RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
   // The outputs are checked (read only) while the device starts; nothing is written before the
   // device has accepted every job's size.
   std::vector<OutputCheck> checks(jobs.size());
+  const bool measuring = options.measure != Measure::Nothing;
   std::thread scan;
-  if (!options.overwrite)
+  if (!options.overwrite && !measuring)
     scan = std::thread([&] { checks = checkOutputs(jobs, std::max(options.writers, 1)); });
   struct JoinOnExit {
     std::thread& t;
@@ -177,8 +182,24 @@ RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
                            " pixels a side on " + result.device + ")");
   }
   if (scan.joinable()) scan.join();
-  prepareOutputFolders(list.source, jobs);
-  removeStaleTemporaries(jobs);
+  if (!measuring) {
+    prepareOutputFolders(list.source, jobs);
+    removeStaleTemporaries(jobs);
+  }
+  // --measure encode writes here, and removes it at the end.
+  std::filesystem::path scratch;
+  if (options.measure == Measure::Encode) {
+    scratch =
+        std::filesystem::temp_directory_path() / ("facet-measure-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(scratch);
+  }
+  struct RemoveOnExit {
+    const std::filesystem::path& path;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      if (!path.empty()) std::filesystem::remove_all(path, ignored);
+    }
+  } removeScratch{scratch};
 
   Progress progress(jobs.size(), options.progress, options.progressInterval, stderr);
   std::vector<const Job*> todo;
@@ -214,8 +235,22 @@ RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
         throw VulkanError(std::to_string(renderer.validationMessageCount()) +
                           " validation message(s) while rendering " + oldest.job->label +
                           "; its image is not written");
-      writers.push({oldest.job, std::move(image)});
+      if (options.measure == Measure::Render)
+        progress.rendered();
+      else
+        writers.push({oldest.job, std::move(image), {}});
     };
+    if (options.measure == Measure::Encode && !todo.empty()) {
+      const Image image = renderer.render(composeScene(*todo.front()), todo.front()->settings);
+      std::size_t n = 0;
+      for (const Job* job : todo) {
+        if (stopSignal.load() != 0) break;
+        progress.started();
+        writers.push(
+            {job, image, scratch / (std::to_string(n++) + job->output.extension().string())});
+      }
+      todo.clear();
+    }
     try {
       for (const Job* job : todo) {
         if (stopSignal.load() != 0) break;

@@ -15,6 +15,14 @@
 
 namespace facet::batch {
 
+// facet_batch --measure: one side of the pipeline alone, for the benchmark
+// (scripts/bench_batch.sh).
+enum class Measure {
+  Nothing,  // the real run
+  Render,   // render and read back every job; nothing is encoded or written
+  Encode,   // render the first job once; encode and write it once per job in a scratch folder
+};
+
 struct RunOptions {
   int writers = 2;         // encoding threads
   int framesInFlight = 3;  // RendererOptions::framesInFlight
@@ -25,6 +33,7 @@ struct RunOptions {
   double progressInterval = 10.0;
   bool verbose = false;
   bool summary = true;
+  Measure measure = Measure::Nothing;
   std::chrono::steady_clock::time_point processStart = std::chrono::steady_clock::now();
 };
 
