@@ -11,12 +11,17 @@ packages=(
   libglm-dev nlohmann-json3-dev                 # maths, scene files
   libglfw3-dev libtinygltf-dev                  # windowed demo, glTF
   libopenimageio-dev                            # image output
-  libpng-dev                                    # PNG output without OpenImageIO
+  libpng-dev                                    # PNG reading without OpenImageIO
+  libdeflate-dev                                # PNG output: DEFLATE (third_party_notes.md)
   libgtest-dev                                  # test suite
   clang libclang-rt-14-dev                      # loader fuzzing (scripts/fuzz.sh): libFuzzer
   xvfb xauth                                    # window tests on a machine without a display
   python3                                       # benchmark driver
   python3-matplotlib                            # the study's charts (scripts/study.sh)
+  python3-yaml                                  # docs/BATCH.md's Kubernetes manifest, parsed by its test
+  # A one-node Slurm cluster for the test of docs/BATCH.md's array script (tests/slurm); the
+  # test starts and stops its own daemons in a scratch folder, the packages' services stay off.
+  slurm-wlm slurmctld slurmd slurm-client munge
 )
 
 missing=()
