@@ -15,20 +15,31 @@ scripts/build.sh release >/dev/null
 mkdir -p build/bench
 out=build/bench/core.jsonl
 : >"$out"
+bench=build/release/apps/facet_bench/facet_bench
+tag() { sed "s/^{/{\"round\":$round,/; s/\"method\":\"$1\"/\"method\":\"$2\"/"; }
+peer() {  # method size segments
+  local line draw full
+  line=$(python3 apps/facet_bench/peer_gl.py --method "$1" --size "$2" --seg "$3" --frames 30)
+  draw=$(sed -E 's/.*draw_ms=([0-9.]+).*/\1/' <<<"$line")
+  full=$(sed -E 's/.*draw\+readback_ms=([0-9.]+).*/\1/' <<<"$line")
+  echo "{\"round\":$round,\"renderer\":\"peer\",\"method\":\"$1\",\"size\":$2,\"triangles\":$(($3 * $3)),\"draw_ms\":$draw,\"draw_readback_ms\":$full}" >>"$out"
+}
 for round in $(seq "$repeats"); do
-  build/release/apps/facet_bench/facet_bench --repeats 1 --frames 30 | sed "s/^{/{\"round\":$round,/" >>"$out"
+  # The lecture sphere (64 segments, 4096 triangles) with the automatic culling of hidden faces.
+  $bench --repeats 1 --frames 30 --sizes 512,1024,2048 | tag x x >>"$out"
+  # The same with that culling forced off: the shaders alone.
+  $bench --repeats 1 --frames 30 --sizes 1024 --methods gouraud,phong --cull-hidden off |
+    sed 's/"method":"\([a-z]*\)"/"method":"\1-nocull"/' | tag x x >>"$out"
+  # 256 segments (65,536 triangles): per-vertex and per-triangle work.
+  $bench --repeats 1 --frames 10 --sizes 1024 --seg 256 --methods flat,gouraud,phong | tag x x >>"$out"
   # Both flat paths, for docs/BENCHMARKS.md (the plain "flat" rows are the automatic choice).
   for strategy in pull geometry; do
-    build/release/apps/facet_bench/facet_bench --repeats 1 --frames 30 --methods flat --flat "$strategy" |
-      sed "s/^{/{\"round\":$round,/; s/\"method\":\"flat\"/\"method\":\"flat-$strategy\"/" >>"$out"
+    $bench --repeats 1 --frames 30 --methods flat --flat "$strategy" | tag flat "flat-$strategy" >>"$out"
   done
   for method in gouraud phong; do
-    for size in 512 1024; do
-      line=$(python3 apps/facet_bench/peer_gl.py --method "$method" --size "$size" --seg 64 --frames 30)
-      draw=$(sed -E 's/.*draw_ms=([0-9.]+).*/\1/' <<<"$line")
-      full=$(sed -E 's/.*draw\+readback_ms=([0-9.]+).*/\1/' <<<"$line")
-      echo "{\"round\":$round,\"renderer\":\"peer\",\"method\":\"$method\",\"size\":$size,\"draw_ms\":$draw,\"draw_readback_ms\":$full}" >>"$out"
-    done
+    for size in 512 1024; do peer "$method" "$size" 64; done
+    peer "$method" 1024 256
   done
+  peer phong 2048 64
 done
 python3 scripts/bench_table.py "$out"
