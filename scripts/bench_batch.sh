@@ -23,15 +23,16 @@ mkdir -p "$work"
 out=build/bench/batch.jsonl
 : >"$out"
 tool=build/release/apps/facet_batch/facet_batch
+cp scenes/lecture_sphere.json "$work/"  # job files name scenes relative to themselves
 cat >"$work/jobs.json" <<JSON
-{"jobs": [{"scene": "$root/scenes/lecture_sphere.json", "size": [512, 512],
+{"jobs": [{"scene": "lecture_sphere.json", "size": [512, 512],
            "output": "{index:03}.png", "turntable": {"views": $count}}]}
 JSON
 # The same with PNG settings like the peer's (libpng's adaptive row filter), to show what the
 # default "none" filter is worth.
 sed 's/"turntable"/"png_filter": "adaptive", "turntable"/' "$work/jobs.json" >"$work/adaptive.json"
 cat >"$work/one.json" <<JSON
-{"jobs": [{"scene": "$root/scenes/lecture_sphere.json", "size": [512, 512], "output": "one.png"}]}
+{"jobs": [{"scene": "lecture_sphere.json", "size": [512, 512], "output": "one.png"}]}
 JSON
 
 now() { date +%s.%N; }
@@ -54,6 +55,13 @@ for round in $(seq "$repeats"); do
       size=$(stat -c %s "$work/peer/peer_0000.png")
     fi
     echo "{\"round\":$round,\"what\":\"$who\",\"images_per_s\":$rate,\"png_bytes\":$size}" >>"$out"
+  done
+  # Each side of facet_batch's pipeline alone: render + read-back only, encode + write only.
+  for side in render encode; do
+    line=$("$tool" "$work/jobs.json" -o "$work/measure" --shader-cache "$work/cache" \
+      --progress none --measure "$side" 2>&1 | tail -1)
+    rate=$(sed -E 's/.*\(([0-9.]+) images\/s\).*/\1/' <<<"$line")
+    echo "{\"round\":$round,\"what\":\"facet-$side-only\",\"images_per_s\":$rate}" >>"$out"
   done
   # First image of a fresh process (wall time of a one-image run), cold then warm shader cache.
   for cache in cold warm; do
@@ -90,6 +98,10 @@ for r in sorted({r['round'] for r in rows}):
     b = [x['images_per_s'] for x in rows if x['round'] == r and x['what'] == 'peer']
     ratios.append(a[0] / b[0])
 print(f"per-round ratios: {', '.join(f'{x:.2f}' for x in ratios)} (median {statistics.median(ratios):.2f})")
+r, e = med('facet-render-only', 'images_per_s'), med('facet-encode-only', 'images_per_s')
+slower = min(r[0], e[0])
+print(f"facet_batch sides alone, images/s: render + read-back {r[0]:.1f} ({r[1]:.1f}-{r[2]:.1f}), "
+      f"encode + write {e[0]:.1f} ({e[1]:.1f}-{e[2]:.1f}); the batch runs at {f[0] / slower:.2f} of the slower")
 print(f"PNG bytes of one image: facet_batch {med('facet', 'png_bytes')[0]:.0f}, "
       f"with png_filter adaptive {med('facet-adaptive', 'png_bytes')[0]:.0f}, peer {med('peer', 'png_bytes')[0]:.0f}")
 for what in ('facet-first-cold', 'facet-first-warm', 'peer-first'):

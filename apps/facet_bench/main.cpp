@@ -68,6 +68,7 @@ int run(int argc, char** argv) {
   std::string device;
   facet::FlatStrategy flatStrategy = facet::FlatStrategy::Automatic;
   bool cullHidden = true;
+  bool keepAllocatorMemory = true;  // glibc's default trimming with "default"
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto next = [&]() -> std::string {
@@ -102,13 +103,18 @@ int run(int argc, char** argv) {
       if (value != "on" && value != "off")
         throw facet::InputError("<command line>", "--cull-hidden", value, "expected on or off");
       cullHidden = value == "on";
+    } else if (arg == "--allocator") {
+      const std::string value = next();
+      if (value != "keep" && value != "default")
+        throw facet::InputError("<command line>", "--allocator", value, "expected keep or default");
+      keepAllocatorMemory = value == "keep";
     } else if (arg == "--device") {
       device = next();
     } else if (arg == "-h" || arg == "--help") {
       std::puts(
           "usage: facet_bench [--sizes 512,1024] [--methods flat,gouraud,phong] [--seg 64]"
           " [--frames 30] [--repeats 5] [--flat auto|pull|geometry] [--cull-hidden on|off]"
-          " [--device SEL]");
+          " [--allocator keep|default] [--device SEL]");
       return 0;
     } else {
       throw facet::InputError("<command line>", arg, arg, "unknown option");
@@ -124,6 +130,7 @@ int run(int argc, char** argv) {
       facet::RendererOptions options;
       options.device = device;
       options.flatStrategy = flatStrategy;
+      options.keepAllocatorMemory = keepAllocatorMemory;
       // A fresh renderer per configuration, so the first frame pays for its pipeline.
       const auto createStart = Clock::now();
       facet::Renderer renderer(options);
