@@ -30,9 +30,10 @@ void main() {
 #elif FACET_IO_METHOD == 0
   outColor = flatFront;
 #elif FACET_IO_METHOD == 1 && FACET_IO_TWO_SIDED
-  outColor = gl_FrontFacing ? colorFront : colorBack;
+  // Gouraud: the clamp to [0, 1] of the interpolated colour (SHADING_MODEL.md).
+  outColor = clamp(gl_FrontFacing ? colorFront : colorBack, 0.0, 1.0);
 #elif FACET_IO_METHOD == 1
-  outColor = colorFront;
+  outColor = clamp(colorFront, 0.0, 1.0);
 #else
   bool back = TWO_SIDED && !gl_FrontFacing;
   outColor = back ? shade(eyePosition, -eyeNormal, true) : shade(eyePosition, eyeNormal, false);

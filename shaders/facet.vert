@@ -74,9 +74,9 @@ void main() {
   vec3 p = (object.modelView * inPosition).xyz;
   vec3 n = mat3(object.normalMatrix) * inNormal.xyz;
 #if FACET_IO_METHOD == 1
-  colorFront = shade(p, n, false);
+  colorFront = gouraudVertexColor(p, n, false);
 #if FACET_IO_TWO_SIDED
-  colorBack = shade(p, -n, true);
+  colorBack = gouraudVertexColor(p, -n, true);
 #endif
 #else
   eyePosition = p;

@@ -41,6 +41,9 @@ layout(constant_id = 6) const uint LIGHT_ATTENUATED = 0u;
 // One bit per light: set when it falls off as glTF's KHR_lights_punctual says (range window,
 // smooth cone between inner and outer angle) instead of the lecture's cutoff and exponent.
 layout(constant_id = 7) const uint LIGHT_GLTF_FALLOFF = 0u;
+// Gouraud only: clamp each vertex colour before interpolation (GouraudClamp::Vertex, the old
+// fixed-function rule) instead of interpolating the unclamped colour (the lecture's way).
+layout(constant_id = 8) const bool GOURAUD_CLAMP_VERTEX = false;
 
 const uint MAX_LIGHTS = 16u;
 // The packed per-object array the CPU fills for the Phong fragment stage (gpu_layout.hpp).
@@ -48,6 +51,10 @@ const uint MAX_PACKED_SLOTS = 30u;
 const float ZERO_LENGTH2 = 1e-12;  // |N|^2 and |L + V|^2 below this are treated as zero
 const float LIGHT_AT_POINT = 1e-6;  // a point light closer than this gives its ambient term only
 const float MIN_DENOMINATOR = 1e-30;
+// The unclamped colour Gouraud interpolates is bounded to this, so that an extreme but valid
+// attenuation (1 / a with a tiny a) stays finite through the interpolation; below it nothing
+// changes. The CPU reference bounds it the same way.
+const float MAX_UNCLAMPED = 65504.0;
 
 #ifndef FACET_PACKED_SLOTS
 #define FACET_PACKED_SLOTS 0
@@ -192,8 +199,8 @@ float definedPow(float x, float e) {
 }
 
 // P: eye-space point. rawN: the normal, any length (zero allowed). back: shade with the back
-// material. Returns rgb clamped, a = kd.a.
-vec4 shade(vec3 P, vec3 rawN, bool back) {
+// material. Returns rgb in [0, MAX_UNCLAMPED] (not clamped to 1), a = kd.a.
+vec4 shadeUnclamped(vec3 P, vec3 rawN, bool back) {
   vec3 color = constantTerm(back);
 
   float n2 = dot(rawN, rawN);
@@ -254,5 +261,16 @@ vec4 shade(vec3 P, vec3 rawN, bool back) {
     // A light at the point (L undefined) gives its ambient term only, unattenuated.
     color += atPoint ? ambient : att * spot * term;
   }
-  return vec4(clamp(color, 0.0, 1.0), materialAlpha(back));
+  return vec4(clamp(color, 0.0, MAX_UNCLAMPED), materialAlpha(back));
+}
+
+// The equation with its final clamp: rgb in [0, 1], a = kd.a.
+vec4 shade(vec3 P, vec3 rawN, bool back) {
+  vec4 c = shadeUnclamped(P, rawN, back);
+  return vec4(clamp(c.rgb, 0.0, 1.0), c.a);
+}
+
+// Gouraud's vertex colour: clamped here only with GOURAUD_CLAMP_VERTEX.
+vec4 gouraudVertexColor(vec3 P, vec3 rawN, bool back) {
+  return GOURAUD_CLAMP_VERTEX ? shade(P, rawN, back) : shadeUnclamped(P, rawN, back);
 }

@@ -26,12 +26,13 @@ struct PipelineKey {
   // Phong: the size of the flat-input array carrying the fragment stage's data (0: the fragment
   // stage reads the uniform blocks). Picks the shader modules, not a constant.
   std::uint32_t packedSlots = 0;
+  std::uint32_t gouraudClampVertex = 0;  // spec constant 8: GouraudClamp::Vertex (Gouraud only)
 
   bool operator==(const PipelineKey& other) const {
     return std::memcmp(this, &other, sizeof(PipelineKey)) == 0;
   }
 };
-static_assert(sizeof(PipelineKey) == 12 * sizeof(std::uint32_t), "PipelineKey must not pad");
+static_assert(sizeof(PipelineKey) == 13 * sizeof(std::uint32_t), "PipelineKey must not pad");
 
 struct PipelineKeyHash {
   std::size_t operator()(const PipelineKey& key) const noexcept {

@@ -80,11 +80,12 @@ VkShaderModule PipelineLibrary::module(const std::string& name) {
 }
 
 vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
-  // Specialization constants 0..7, in the order of shaders/lighting.glsl.
-  const std::array<std::uint32_t, 8> constants = {
-      key.method,   key.lightCount,          key.lightKinds,      key.twoSided,
-      key.specular, key.flatInGeometryStage, key.lightAttenuated, key.lightGltfFalloff};
-  std::array<VkSpecializationMapEntry, 8> entries{};
+  // Specialization constants 0..8, in the order of shaders/lighting.glsl.
+  const std::array<std::uint32_t, 9> constants = {
+      key.method,          key.lightCount,       key.lightKinds,
+      key.twoSided,        key.specular,         key.flatInGeometryStage,
+      key.lightAttenuated, key.lightGltfFalloff, key.gouraudClampVertex};
+  std::array<VkSpecializationMapEntry, 9> entries{};
   for (std::uint32_t i = 0; i < entries.size(); ++i)
     entries[i] = {i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)};
   VkSpecializationInfo specialization{};

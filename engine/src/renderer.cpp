@@ -482,6 +482,10 @@ struct Renderer::Impl {
                          ? 1u
                          : 0u;
       key.cullMode = vulkanCull(object.cull);
+      key.gouraudClampVertex = key.method == static_cast<std::uint32_t>(ShadingMethod::Gouraud) &&
+                                       scene.gouraudClamp == GouraudClamp::Vertex
+                                   ? 1u
+                                   : 0u;
       key.blend = object.translucent() ? 1u : 0u;
       key.colorFormat = static_cast<std::uint32_t>(vulkanFormat(settings.format));
       key.flatInGeometryStage = key.method == static_cast<std::uint32_t>(ShadingMethod::Flat) &&

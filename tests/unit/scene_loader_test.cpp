@@ -7,6 +7,7 @@
 
 #include "facet/errors.hpp"
 #include "facet/scene_loader.hpp"
+#include "facet/scene_writer.hpp"
 
 namespace facet {
 namespace {
@@ -53,6 +54,15 @@ TEST(SceneFile, EveryFieldIsRead) {
   EXPECT_FLOAT_EQ(ball.model[0][0], 2.0f);
 }
 
+TEST(SceneFile, GouraudClampIsReadAndWritten) {
+  EXPECT_EQ(parseScene(R"({})", "a.json").gouraudClamp, GouraudClamp::Fragment);
+  EXPECT_EQ(parseScene(R"({"gouraud_clamp": "fragment"})", "a.json").gouraudClamp,
+            GouraudClamp::Fragment);
+  const Scene vertex = parseScene(R"({"gouraud_clamp": "vertex"})", "a.json");
+  EXPECT_EQ(vertex.gouraudClamp, GouraudClamp::Vertex);
+  EXPECT_EQ(parseScene(sceneToJson(vertex), "b.json").gouraudClamp, GouraudClamp::Vertex);
+}
+
 struct BadScene {
   const char* json;
   const char* field;  // must appear in the message
@@ -81,6 +91,7 @@ const BadScene kBadScenes[] = {
     {R"({"objects": [{"shape": "sphere"}], )", "", ""},  // truncated JSON
     {R"({"objcts": []})", "objcts", ""},
     {R"({"method": "wireframe"})", "method", "wireframe"},
+    {R"({"gouraud_clamp": "pixel"})", "gouraud_clamp", "pixel"},
     {R"({"lights": [{"type": "point", "attenuation": [0, 0, 0]}]})", "lights[0].attenuation", "0"},
     {R"({"lights": [{"type": "spot", "spot_cutoff": 120}]})", "lights[0].spot_cutoff", "120"},
     {R"({"lights": [{"type": "spot", "spot_cutoff": 30, "spot_exponent": -1}]})",

@@ -36,6 +36,12 @@ const char* toString(LightAttachment attachment);
 
 enum class CullMode { None, Back, Front };
 
+// Where Gouraud clamps its colour to [0, 1] (SHADING_MODEL.md): per fragment, after the
+// unclamped vertex colours are interpolated, as the lecture's shaders do (the default); or at
+// each vertex before interpolation, as the old fixed-function pipeline did.
+enum class GouraudClamp { Fragment, Vertex };
+const char* toString(GouraudClamp clamp);
+
 // How a point or spot light falls off with distance and angle (docs/GLTF.md).
 enum class LightFalloff {
   Lecture,  // 1 / (a + b d + c d^2), and cos^e inside the cone of spotCutoffDegrees
@@ -142,6 +148,7 @@ struct Scene {
   glm::vec4 globalAmbient{0.0f, 0.0f, 0.0f, 1.0f};  // A_scene
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
   ShadingMethod method = ShadingMethod::Phong;
+  GouraudClamp gouraudClamp = GouraudClamp::Fragment;
 
   // The method an object is drawn with, given an optional global override.
   ShadingMethod methodFor(const Object& object, std::optional<ShadingMethod> override) const {

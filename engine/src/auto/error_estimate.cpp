@@ -72,7 +72,9 @@ class Shading {
     }
   }
 
-  glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& rawNormal, const Material& m) const {
+  // `clampResult` false: lighting.glsl's shadeUnclamped (what Gouraud interpolates by default).
+  glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& rawNormal, const Material& m,
+                   bool clampResult = true) const {
     glm::dvec3 colour = rgb(m.emission) + rgb(m.ambient) * globalAmbient_;
     const double n2 = glm::dot(rawNormal, rawNormal);
     const bool hasNormal = n2 >= kZeroLength2;
@@ -123,7 +125,7 @@ class Shading {
       }
       colour += atPoint ? ambient : attenuation * spot * term;
     }
-    return glm::clamp(colour, 0.0, 1.0);
+    return clampResult ? glm::clamp(colour, 0.0, 1.0) : glm::clamp(colour, 0.0, 65504.0);
   }
 
  private:
@@ -291,9 +293,13 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
     eyePosition[v] = glm::dvec3(modelView * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0));
     if (hasNormals) eyeNormal[v] = normalMatrix * glm::dvec3(mesh.normals[v]);
     clip[v] = projection * glm::dvec4(eyePosition[v], 1.0);
-    gouraudFront[v] = shading.shade(eyePosition[v], eyeNormal[v], front);
-    gouraudBack[v] =
-        object.twoSided ? shading.shade(eyePosition[v], -eyeNormal[v], back) : gouraudFront[v];
+    // Unclamped at the vertex unless the scene asks for the fixed-function clamp; the
+    // interpolated colour is clamped below, per pixel, as facet.frag does.
+    const bool clampAtVertex = scene.gouraudClamp == GouraudClamp::Vertex;
+    gouraudFront[v] = shading.shade(eyePosition[v], eyeNormal[v], front, clampAtVertex);
+    gouraudBack[v] = object.twoSided
+                         ? shading.shade(eyePosition[v], -eyeNormal[v], back, clampAtVertex)
+                         : gouraudFront[v];
   }
 
   // Clip each triangle to the near and far planes (0 <= z <= w, Vulkan's depth range) and keep its
@@ -514,7 +520,7 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
     const glm::dvec3 b = weights(hit);
     const glm::dvec3 p = at(eyePosition, hit);
     const glm::dvec3 phong = shading.shade(p, sign * at(eyeNormal, hit), material);
-    const glm::dvec3 gouraud = at(useBack ? gouraudBack : gouraudFront, hit);
+    const glm::dvec3 gouraud = glm::clamp(at(useBack ? gouraudBack : gouraudFront, hit), 0.0, 1.0);
     if (!flatDone[t]) {
       const glm::dvec3 &a = eyePosition[corner[0]], &e1 = eyePosition[corner[1]],
                        &e2 = eyePosition[corner[2]];

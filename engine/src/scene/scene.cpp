@@ -43,6 +43,10 @@ const char* toString(LightAttachment attachment) {
   return "<invalid LightAttachment>";
 }
 
+const char* toString(GouraudClamp clamp) {
+  return clamp == GouraudClamp::Vertex ? "vertex" : "fragment";
+}
+
 const char* toString(CullMode mode) {
   switch (mode) {
     case CullMode::None:

@@ -66,8 +66,8 @@ const Words kAllShapeParameters = {
     "segments",     "rings",        "radius",         "size",           "divisions",
     "major_radius", "minor_radius", "major_segments", "minor_segments", "level"};
 
-const Words kSceneKeys = {"method",    "background", "ambient", "camera",
-                          "materials", "lights",     "objects", "models"};
+const Words kSceneKeys = {"method", "background", "ambient", "camera",       "materials",
+                          "lights", "objects",    "models",  "gouraud_clamp"};
 const Words kModelKeys = {"name",          "file",     "scene",
                           "translate",     "rotate",   "scale",
                           "matrix",        "material", "override_materials",
@@ -100,6 +100,11 @@ class SceneReader {
     Scene scene;
     if (const Json* v = find(root, "method")) scene.method = method(*v, "method");
     if (const Json* v = find(root, "background")) scene.background = color(*v, "background");
+    if (const Json* v = find(root, "gouraud_clamp")) {
+      scene.gouraudClamp = keyword<GouraudClamp>(
+          *v, "gouraud_clamp",
+          {{"fragment", GouraudClamp::Fragment}, {"vertex", GouraudClamp::Vertex}});
+    }
     if (const Json* v = find(root, "ambient")) scene.globalAmbient = color(*v, "ambient");
     if (const Json* v = find(root, "camera")) scene.camera = camera(*v, "camera");
     if (const Json* v = find(root, "materials")) readMaterials(*v, "materials");

@@ -119,6 +119,8 @@ Json light(const Light& l) {
 std::string sceneToJson(const Scene& scene) {
   Json out = Json::object();
   out["method"] = toString(scene.method);
+  if (scene.gouraudClamp != GouraudClamp::Fragment)
+    out["gouraud_clamp"] = toString(scene.gouraudClamp);
   out["background"] = vec4(scene.background);
   out["ambient"] = vec4(scene.globalAmbient);
   const Camera& c = scene.camera;

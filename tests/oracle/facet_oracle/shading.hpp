@@ -46,4 +46,13 @@ std::vector<EyeLight> eyeSpaceLights(const facet::Scene& scene);
 glm::dvec4 shade(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
                  const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient);
 
+// The equation without its final clamp to [0, 1] (what Gouraud interpolates, SHADING_MODEL.md):
+// rgb in [0, kMaxUnclamped] (the bound the shaders apply too, so that an extreme attenuation
+// stays finite), a = k_d.a.
+constexpr double kMaxUnclamped = 65504.0;
+glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
+                          const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient);
+// Each channel clamped to [0, 1] (NaN -> 0).
+glm::dvec4 clampColor(const glm::dvec4& c);
+
 }  // namespace facet::oracle

@@ -24,7 +24,7 @@ struct ClipVertex {
   glm::dvec4 clip;
   glm::dvec3 eyePosition;
   glm::dvec3 eyeNormal;   // NormalMatrix * vertex normal, not normalised (Phong)
-  glm::dvec4 frontColor;  // Gouraud vertex colours, rgb clamped at the vertex
+  glm::dvec4 frontColor;  // Gouraud vertex colours: unclamped, or clamped with GouraudClamp::Vertex
   glm::dvec4 backColor;
 };
 
@@ -200,12 +200,15 @@ class Rasterizer {
       v.clip = projection_ * eye;
       v.eyeNormal = toEyeNormal * (haveNormals ? toDouble(mesh.normals[i]) : computedNormals[i]);
       if (draw.method == facet::ShadingMethod::Gouraud) {
-        // shade() normalises N (zero stays zero) and clamps, so this is the clamped vertex colour.
-        v.frontColor =
-            shade(v.eyePosition, v.eyeNormal, *draw.frontMaterial, lights_, globalAmbient_);
-        v.backColor = draw.twoSided ? shade(v.eyePosition, -v.eyeNormal, *draw.backMaterial,
-                                            lights_, globalAmbient_)
-                                    : v.frontColor;
+        // The equation at the vertex; clamped there only with the fixed-function option, else
+        // per fragment after the interpolation (SHADING_MODEL.md).
+        const bool clampAtVertex = scene_.gouraudClamp == facet::GouraudClamp::Vertex;
+        const auto vertexColor = [&](const glm::dvec3& n, const facet::Material& m) {
+          const glm::dvec4 c = shadeUnclamped(v.eyePosition, n, m, lights_, globalAmbient_);
+          return clampAtVertex ? clampColor(c) : c;
+        };
+        v.frontColor = vertexColor(v.eyeNormal, *draw.frontMaterial);
+        v.backColor = draw.twoSided ? vertexColor(-v.eyeNormal, *draw.backMaterial) : v.frontColor;
       }
     }
 
@@ -433,9 +436,9 @@ class Rasterizer {
         color = useBack ? triangle.flatBack : triangle.flatFront;
         break;
       case facet::ShadingMethod::Gouraud:
-        color = useBack
-                    ? w[0] * v[0]->backColor + w[1] * v[1]->backColor + w[2] * v[2]->backColor
-                    : w[0] * v[0]->frontColor + w[1] * v[1]->frontColor + w[2] * v[2]->frontColor;
+        color = clampColor(
+            useBack ? w[0] * v[0]->backColor + w[1] * v[1]->backColor + w[2] * v[2]->backColor
+                    : w[0] * v[0]->frontColor + w[1] * v[1]->frontColor + w[2] * v[2]->frontColor);
         break;
       case facet::ShadingMethod::Phong: {
         const glm::dvec3 P =

@@ -103,8 +103,8 @@ std::vector<EyeLight> eyeSpaceLights(const facet::Scene& scene) {
   return out;
 }
 
-glm::dvec4 shade(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
-                 const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
+glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
+                          const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
   const glm::dvec3 ka = rgb(m.ambient);
   const glm::dvec3 kd = rgb(m.diffuse);
   const glm::dvec3 ks = rgb(m.specular);
@@ -158,9 +158,21 @@ glm::dvec4 shade(const glm::dvec3& P, const glm::dvec3& N, const facet::Material
   }
 
   // Alpha is k_d.a; clamping it changes nothing for a validated material and keeps an invalid
-  // one from producing a non-finite or out-of-range value.
-  return {clampChannel(color.r), clampChannel(color.g), clampChannel(color.b),
+  // one from producing a non-finite or out-of-range value. The colour is bounded (NaN -> 0).
+  const auto bounded = [](double v) {
+    return v > 0.0 ? (v < kMaxUnclamped ? v : kMaxUnclamped) : 0.0;
+  };
+  return {bounded(color.r), bounded(color.g), bounded(color.b),
           clampChannel(static_cast<double>(m.diffuse.a))};
+}
+
+glm::dvec4 clampColor(const glm::dvec4& c) {
+  return {clampChannel(c.r), clampChannel(c.g), clampChannel(c.b), clampChannel(c.a)};
+}
+
+glm::dvec4 shade(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
+                 const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
+  return clampColor(shadeUnclamped(P, N, m, lights, globalAmbient));
 }
 
 }  // namespace facet::oracle
