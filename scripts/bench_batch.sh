@@ -14,7 +14,8 @@ scripts/setup.sh >/dev/null
 python3 -c "import moderngl, numpy, PIL" 2>/dev/null || pip install -q moderngl==5.13.0 numpy pillow
 dpkg-query -W -f='${Status}' libegl1 2>/dev/null | grep -q "ok installed" ||
   { apt-get install -y -qq libegl1 libgl1-mesa-dri >/dev/null; }
-scripts/build.sh release >/dev/null
+# FACET_BATCH: another build's facet_batch to measure instead of this tree's (not rebuilt).
+[[ -z ${FACET_BATCH:-} ]] && scripts/build.sh release >/dev/null
 
 root=$(pwd)
 work=build/bench/batch
@@ -22,7 +23,7 @@ rm -rf "$work"
 mkdir -p "$work"
 out=build/bench/batch.jsonl
 : >"$out"
-tool=build/release/apps/facet_batch/facet_batch
+tool=${FACET_BATCH:-build/release/apps/facet_batch/facet_batch}
 cp scenes/lecture_sphere.json "$work/"  # job files name scenes relative to themselves
 cat >"$work/jobs.json" <<JSON
 {"jobs": [{"scene": "lecture_sphere.json", "size": [512, 512],
