@@ -31,3 +31,6 @@ add_subdirectory(fuzz)
 
 # The batch renderer: job files, kill and resume, shards, bad input.
 add_subdirectory(batch)
+
+# Hostile input to the tools: confined outputs and scenes, special files, limits.
+add_subdirectory(hostile)

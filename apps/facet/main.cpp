@@ -87,6 +87,8 @@ Options parse(int argc, char** argv) {
       std::exit(kExitOk);
     } else if (arg == "-o" || arg == "--output") {
       options.output = value();
+      if (const auto problem = facet::outputPathProblem(*options.output))
+        badFlag(arg, *options.output, *problem);
     } else if (arg == "-s" || arg == "--size") {
       options.size = parseSize(arg, value());
     } else if (arg == "-m" || arg == "--method") {

@@ -196,6 +196,15 @@ bool writeNeedsImageModule(const std::filesystem::path& path, OutputFormat forma
   return format == OutputFormat::Rgba32F || !hasExtension(path, {".png"});
 }
 
+std::optional<std::string> outputPathProblem(const std::string& path) {
+  for (const char c : path) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u == 0) return "a NUL character is not allowed in a file name";
+    if (u < 0x20 || u == 0x7f) return "control characters are not allowed in a file name";
+  }
+  return std::nullopt;
+}
+
 void writeImage(const std::filesystem::path& path, const Image& image) {
   writeImage(path, image, ImageWriteOptions{});
 }
@@ -203,6 +212,8 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
 void writeImage(const std::filesystem::path& path, const Image& image,
                 const ImageWriteOptions& options) {
   const std::string where = path.string();
+  if (const auto problem = outputPathProblem(where))
+    throw InputError(where, "output path", where, *problem);
   if (image.width <= 0 || image.height <= 0)
     throw InputError(where, "image",
                      std::to_string(image.width) + "x" + std::to_string(image.height),

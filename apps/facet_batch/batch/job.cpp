@@ -596,6 +596,8 @@ class Reader {
     try {
       std::string expanded = expandTemplate(pattern, values);
       if (expanded.empty()) fail(field.path, *field.value, "expands to an empty path");
+      if (const auto problem = outputPathProblem(expanded))
+        fail(field.path, *field.value, *problem);
       return expanded;
     } catch (const TemplateError& e) {
       fail(field.path, *field.value, e.what());

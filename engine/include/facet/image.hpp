@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace facet {
@@ -54,7 +56,12 @@ void preloadImageIo();
 // Whether writeImage needs the module for this path and format (all but 8-bit .png).
 bool writeNeedsImageModule(const std::filesystem::path& path, OutputFormat format);
 
-// The format follows the extension (.png, .exr, .jpg, .tif, ...).
+// Why `path` may not be written as an image, or nothing: a NUL or other control character in
+// the name (a NUL would end the name the system sees before the extension that was checked).
+std::optional<std::string> outputPathProblem(const std::string& path);
+
+// The format follows the extension (.png, .exr, .jpg, .tif, ...). A path outputPathProblem
+// refuses is an InputError.
 // Writes to a temporary file beside `path` (".tmp-<pid>-<file name>") and renames it into
 // place, so a failed or killed write never leaves a partial image under `path`. Throws
 // InputError on an unwritable path or a failed write (a full disk), removing the temporary.

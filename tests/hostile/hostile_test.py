@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Hostile input to facet and facet_batch: each case must exit with its code, print a message
+that names the file, the field and the value, and leave the files it aims at untouched.
+usage: hostile_test.py FACET FACET_BATCH SCENES_DIR WORK_DIR CASE"""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+facet, batch, scenes, work, case = sys.argv[1:6]
+work = os.path.join(work, case)
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+out = os.path.join(work, 'out')
+os.makedirs(out)
+
+
+def write(name, text):
+    path = os.path.join(work, name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, 'w') as f:
+        f.write(text)
+    return path
+
+
+def jobs_file(jobs, name='jobs.json'):
+    return write(name, json.dumps({'jobs': jobs}))
+
+
+def scene_copy(name='lecture_sphere.json', folder=''):
+    """A scene beside the job file (scene paths are confined to the job file's folder)."""
+    target = os.path.join(work, folder, name)
+    os.makedirs(os.path.dirname(target), exist_ok=True)
+    shutil.copy(os.path.join(scenes, name), target)
+    return os.path.relpath(target, work)
+
+
+def check(argv, want, pattern, timeout=60):
+    p = subprocess.run(argv, capture_output=True, timeout=timeout)
+    message = p.stderr.decode('utf-8', 'replace')
+    if p.returncode != want:
+        sys.exit(f'{argv}: exit {p.returncode}, expected {want}:\n{message}')
+    if not re.search(pattern, message):
+        sys.exit(f'{argv}: message does not match /{pattern}/:\n{message}')
+    print(f'ok: exit {want}: {message.strip().splitlines()[0] if message.strip() else ""}')
+    return p
+
+
+def run_batch(jobs, want, pattern, extra=(), timeout=60):
+    return check([batch, jobs, '-o', out, '--progress', 'none',
+                  '--shader-cache', os.path.join(work, 'cache')] + list(extra), want, pattern,
+                 timeout)
+
+
+def victim(name='victim.txt'):
+    path = write(name, 'precious\n')
+    return path, lambda: open(path).read() == 'precious\n'
+
+
+def nothing_written():
+    found = [os.path.join(r, n) for r, _, names in os.walk(out) for n in names]
+    assert not found, f'files written: {found}'
+
+
+if case == 'nul_in_output':
+    # The NUL ended the name the system saw ("../victim.txt") after the extension check read
+    # ".png": it overwrote victim.txt with a PNG.
+    path, intact = victim()
+    scene = scene_copy()
+    for template in ['../victim.txt\u0000.png', 'a\u0000/b.png', 'x\u001b[31m.png',
+                     'line\nbreak.png']:
+        jobs = jobs_file([{'scene': scene, 'output': template}])
+        escaped = json.dumps(template)[1:-1].replace('\\', '\\\\').replace('[', '\\[')
+        run_batch(jobs, 2, r'jobs\.json: jobs\[0\]\.output = "%s": (a NUL|control) character'
+                  % escaped)
+        assert intact(), 'victim.txt was overwritten'
+        nothing_written()
+    check([facet, '-s', '16x16', '-o', os.path.join(work, 'x\u001b.png')], 2,
+          r'<command line>: (-o|--output) = .*control characters are not allowed')
+else:
+    sys.exit(f'unknown case {case}')
