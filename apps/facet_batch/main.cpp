@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "batch/job.hpp"
 #include "batch/progress.hpp"
@@ -38,6 +39,10 @@ so a killed or failed run is resumed by running the same command again.
 
 options:
   -o, --output-dir DIR     relative output paths are resolved here (default: the current folder)
+      --allow-outside-output  outputs may lie outside the output folder (absolute paths, "..",
+                           symbolic links that lead out); by default each lies under it
+      --allow-root DIR     scene files may also lie in DIR (repeatable); by default a scene path
+                           is relative to the job file's folder and lies inside it
       --overwrite          render every job, even those whose output is complete
       --shard I/N          render the I-th of N parts of the job list (I from 0); without it,
                            JOB_COMPLETION_INDEX (Kubernetes) or SLURM_ARRAY_TASK_ID (Slurm) choose
@@ -73,6 +78,8 @@ struct Options {
   std::optional<std::string> shardCount;
   std::optional<std::string> shaderCache;
   bool overwrite = false;
+  bool allowOutsideOutput = false;
+  std::vector<std::string> sceneRoots;
   bool list = false;
   facet::batch::Measure measure = facet::batch::Measure::Nothing;
   int writers = 0;
@@ -100,6 +107,11 @@ Options parse(int argc, char** argv) {
       o.outputDir = value();
     } else if (arg == "--overwrite") {
       o.overwrite = true;
+    } else if (arg == "--allow-outside-output") {
+      o.allowOutsideOutput = true;
+    } else if (arg == "--allow-root") {
+      o.sceneRoots.push_back(value());
+      if (o.sceneRoots.back().empty()) badFlag(arg, "", "needs a folder");
     } else if (arg == "--shard") {
       o.shard = value();
     } else if (arg == "--shard-count") {
@@ -178,6 +190,8 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
 
   facet::batch::JobFileOptions fileOptions;
   if (options.outputDir) fileOptions.outputDir = *options.outputDir;
+  fileOptions.allowOutsideOutput = options.allowOutsideOutput;
+  for (const std::string& root : options.sceneRoots) fileOptions.sceneRoots.emplace_back(root);
   const facet::batch::JobList list = facet::batch::loadJobFile(*options.jobFile, fileOptions);
   const facet::batch::Shard shard = facet::batch::chooseShard(options.shard, options.shardCount,
                                                               facet::batch::processEnvironment());

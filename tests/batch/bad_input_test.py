@@ -26,7 +26,7 @@ def job_file(text, name='jobs.json'):
 
 
 def run(jobs, want, pattern, extra=(), preexec=None):
-    p = subprocess.run([tool, jobs, '-o', out, '--progress', 'none',
+    p = subprocess.run([tool, jobs, '-o', out, '--progress', 'none', '--allow-root', scenes,
                         '--shader-cache', os.path.join(work, 'cache')] + list(extra),
                        capture_output=True, text=True, preexec_fn=preexec)
     message = p.stderr
@@ -85,14 +85,16 @@ elif case == 'unwritable_folder':
         f.write('not a folder\n')
     jobs = job_file('{"jobs": [{"scene": "%s", "output": "fine/a.png"}, {"scene": "%s", "output": "%s/sub/b.png"}]}'
                     % (sphere, sphere, blocker))
-    run(jobs, 2, r'jobs\.json: jobs\[1\]: output = .*a-file/sub/b\.png: cannot create the folder')
+    run(jobs, 2, r'jobs\.json: jobs\[1\]: output = .*a-file/sub/b\.png: cannot create the folder',
+        ['--allow-outside-output'])
     assert not [f for f in written() if f.endswith('.png')], written()
     if os.geteuid() != 0:  # root writes anywhere
         locked = os.path.join(work, 'locked')
         os.makedirs(locked)
         os.chmod(locked, 0o555)
         jobs = job_file('{"jobs": [{"scene": "%s", "output": "%s/b.png"}]}' % (sphere, locked))
-        run(jobs, 2, r'jobs\.json: jobs\[0\]: output = .*locked/b\.png: cannot write in the folder')
+        run(jobs, 2, r'jobs\.json: jobs\[0\]: output = .*locked/b\.png: cannot write in the folder',
+            ['--allow-outside-output'])
         assert os.listdir(locked) == []
 elif case == 'size_over_device_limit':
     jobs = job_file('{"jobs": [{"scene": "%s", "output": "a.png", "size": 32},'

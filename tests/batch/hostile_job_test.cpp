@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "batch/job.hpp"
@@ -22,6 +23,43 @@ std::string errorOf(const std::string& text, const JobFileOptions& options = {"/
     return e.what();
   }
   return "(no error)";
+}
+
+// A scratch folder of its own for each test, removed at the end.
+class Scratch {
+ public:
+  explicit Scratch(const std::string& name)
+      : root_(std::filesystem::temp_directory_path() /
+              ("facet-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(root_);
+    std::filesystem::create_directories(root_);
+  }
+  ~Scratch() {
+    std::error_code ignored;
+    std::filesystem::remove_all(root_, ignored);
+  }
+  const std::filesystem::path& root() const { return root_; }
+  std::filesystem::path folder(const std::string& name) const {
+    std::filesystem::create_directories(root_ / name);
+    return root_ / name;
+  }
+
+ private:
+  std::filesystem::path root_;
+};
+
+std::string errorIn(const std::string& text, const std::filesystem::path& jobFolder,
+                    const JobFileOptions& options) {
+  try {
+    parseJobs(text, "jobs.json", false, jobFolder, options);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
 }
 
 TEST(HostileJobFile, NulInAnOutputTemplateIsRefusedNamingTheFieldAndValue) {
@@ -65,6 +103,117 @@ TEST(HostileJobFile, AControlCharacterInTheSceneFileNameNeverReachesAnOutput) {
   std::filesystem::remove_all(folder);
   EXPECT_NE(error.find("jobs.json: jobs[0]."), std::string::npos) << error;
   EXPECT_NE(error.find("control characters are not allowed"), std::string::npos) << error;
+}
+
+// ---- Outputs stay under the output folder ---------------------------------------------
+
+TEST(OutputConfinement, AbsolutePathsAndParentSegmentsAreRefusedByDefault) {
+  EXPECT_EQ(errorOf(R"({"jobs": [{"scene": "@default", "output": "/tmp/x.png"}]})"),
+            "jobs.json: jobs[0].output = \"/tmp/x.png\": \"/tmp/x.png\": absolute paths are not "
+            "allowed: outputs lie under the output folder (--allow-outside-output allows them)");
+  EXPECT_EQ(errorOf(R"({"jobs": [{"scene": "@default", "output": "a/../../x.png"}]})"),
+            "jobs.json: jobs[0].output = \"a/../../x.png\": \"a/../../x.png\": \"..\" is not "
+            "allowed: outputs lie under the output folder (--allow-outside-output allows it)");
+}
+
+TEST(OutputConfinement, AllowOutsideOutputLiftsTheRule) {
+  JobFileOptions options{"/batch-out"};
+  options.allowOutsideOutput = true;
+  const JobList list = parseJobs(R"({"jobs": [{"scene": "@default", "output": "/tmp/x.png"},
+      {"scene": "@default", "output": "../y.png"}]})",
+                                 "jobs.json", false, kScenes, options);
+  ASSERT_EQ(list.jobs.size(), 2u);
+  EXPECT_EQ(list.jobs[0].output, "/tmp/x.png");
+  EXPECT_EQ(list.jobs[1].output, "/y.png");
+}
+
+TEST(OutputConfinement, ASymbolicLinkThatLeadsOutIsRefused) {
+  Scratch scratch("symlink-out");
+  const auto out = scratch.folder("out");
+  const auto elsewhere = scratch.folder("elsewhere");
+  std::filesystem::create_directory_symlink(elsewhere, out / "link");
+  std::filesystem::create_symlink(elsewhere / "victim.png", out / "file-link.png");
+  JobFileOptions options{out};
+  const std::string folder =
+      errorIn(R"({"jobs": [{"scene": "@default", "output": "link/a.png"}]})", kScenes, options);
+  EXPECT_TRUE(contains(folder,
+                       "jobs.json: jobs[0].output = \"link/a.png\": \"link/a.png\" leads "
+                       "out of the output folder"))
+      << folder;
+  EXPECT_TRUE(contains(folder, "through a symbolic link")) << folder;
+  const std::string file =
+      errorIn(R"({"jobs": [{"scene": "@default", "output": "file-link.png"}]})", kScenes, options);
+  EXPECT_TRUE(contains(file, "leads out of the output folder")) << file;
+  // A link that stays inside is fine.
+  std::filesystem::create_directory_symlink(scratch.folder("out/real"), out / "inside");
+  EXPECT_EQ(parseJobs(R"({"jobs": [{"scene": "@default", "output": "inside/a.png"}]})", "jobs.json",
+                      false, kScenes, options)
+                .jobs.size(),
+            1u);
+}
+
+TEST(OutputConfinement, TwoJobsWritingOneFileThroughASymbolicLinkIsAnError) {
+  Scratch scratch("symlink-twice");
+  const auto out = scratch.folder("out");
+  scratch.folder("out/a");
+  std::filesystem::create_directory_symlink(out / "a", out / "b");
+  const std::string error = errorIn(R"({"jobs": [{"scene": "@default", "output": "a/x.png"},
+      {"scene": "@default", "output": "b/x.png"}]})",
+                                    kScenes, JobFileOptions{out});
+  EXPECT_EQ(error,
+            "jobs.json: jobs[1].output = \"b/x.png\": \"b/x.png\" is also the output of jobs[0]; "
+            "every job needs its own output (use {view}, {method}, {index}, ... in the path)");
+}
+
+// ---- Scene paths follow the rules of a glTF URI, relative to the job file ---------------
+
+TEST(SceneConfinement, AbsoluteParentAndSchemePathsAreRefusedByDefault) {
+  EXPECT_EQ(errorOf(R"({"jobs": [{"scene": "/etc/passwd", "output": "a.png"}]})"),
+            "jobs.json: jobs[0].scene = \"/etc/passwd\": absolute paths are not allowed: a scene "
+            "path is relative to the job file's folder (--allow-root DIR allows scene files in "
+            "DIR)");
+  EXPECT_EQ(errorOf(R"({"jobs": [{"scene": "../scenes/minimal.json", "output": "a.png"}]})"),
+            "jobs.json: jobs[0].scene = \"../scenes/minimal.json\": \"..\" is not allowed: scene "
+            "files must lie inside the job file's folder (--allow-root DIR allows scene files in "
+            "DIR)");
+  EXPECT_TRUE(contains(errorOf(R"({"jobs": [{"scene": "file:minimal.json", "output": "a.png"}]})"),
+                       "URI schemes (file:) are not followed"));
+  EXPECT_TRUE(contains(errorOf(R"({"jobs": [{"scene": "a\\b.json", "output": "a.png"}]})"),
+                       "backslashes are not allowed"));
+}
+
+TEST(SceneConfinement, ASymbolicLinkThatLeadsOutOfTheJobFolderIsRefused) {
+  Scratch scratch("scene-link");
+  const auto jobs = scratch.folder("jobs");
+  std::filesystem::create_symlink(kScenes / "minimal.json", jobs / "linked.json");
+  const std::string error = errorIn(R"({"jobs": [{"scene": "linked.json", "output": "a.png"}]})",
+                                    jobs, JobFileOptions{"/batch-out"});
+  EXPECT_EQ(error,
+            "jobs.json: jobs[0].scene = \"linked.json\": resolves outside the job file's folder "
+            "(symbolic links are followed before the check)");
+  JobFileOptions allowed{"/batch-out"};
+  allowed.sceneRoots.push_back(kScenes);
+  EXPECT_EQ(parseJobs(R"({"jobs": [{"scene": "linked.json", "output": "a.png"},
+      {"scene": ")" + (kScenes / "minimal.json").string() +
+                          R"(", "output": "b.png"},
+      {"scene": "../jobs/linked.json", "output": "c.png"}]})",
+                      "jobs.json", false, jobs, allowed)
+                .jobs.size(),
+            3u);
+}
+
+TEST(SceneConfinement, AFileThatIsNotJsonIsNotQuoted) {
+  // Allowed to read it (--allow-root /), the error still must not show its first line.
+  Scratch scratch("not-json");
+  const auto jobs = scratch.folder("jobs");
+  std::ofstream(jobs / "passwd") << "root:x:0:0:root:/root:/bin/bash\n";
+  const std::string error = errorIn(R"({"jobs": [{"scene": "passwd", "output": "a.png"}]})", jobs,
+                                    JobFileOptions{"/batch-out"});
+  EXPECT_TRUE(contains(error, "jobs.json: jobs[0].scene = \"passwd\": cannot load the scene: "))
+      << error;
+  EXPECT_TRUE(contains(error, "passwd: line 1 = (not shown): not JSON")) << error;
+  EXPECT_FALSE(contains(error, "root:")) << error;
+  EXPECT_FALSE(contains(error, "/bin/bash")) << error;
 }
 
 }  // namespace

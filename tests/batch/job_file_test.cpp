@@ -166,9 +166,24 @@ TEST(JobFile, ErrorsNameTheFileTheJobAndTheField) {
 }
 
 TEST(JobFile, DuplicateOutputsAcrossJobsAreAnError) {
-  EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "x/a.png"},
-                        {"scene": "lecture_sphere.json", "output": "x/../x/a.png"}])"),
+  // ".." is refused under the output folder by default; allowed, it is normalised first.
+  JobFileOptions outside{kOut};
+  outside.allowOutsideOutput = true;
+  std::string error;
+  try {
+    parseJobs(R"([{"scene": "@default", "output": "x/a.png"},
+                  {"scene": "lecture_sphere.json", "output": "x/../x/a.png"}])",
+              "jobs.json", false, kScenes, outside);
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error,
             "jobs.json: jobs[1].output = \"x/../x/a.png\": \"x/../x/a.png\" is also the output "
+            "of jobs[0]; every job needs its own output (use {view}, {method}, {index}, ... in "
+            "the path)");
+  EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "x/a.png"},
+                        {"scene": "@default", "output": "./x//a.png"}])"),
+            "jobs.json: jobs[1].output = \"./x//a.png\": \"./x//a.png\" is also the output "
             "of jobs[0]; every job needs its own output (use {view}, {method}, {index}, ... in "
             "the path)");
 }

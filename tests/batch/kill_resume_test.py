@@ -38,7 +38,7 @@ cache = os.path.join(work, 'shader-cache')
 
 
 def command(out):
-    return [tool, jobs, '-o', out, '--shader-cache', cache, '--progress', 'none', '-j', '2']
+    return [tool, jobs, '-o', out, '--allow-root', scenes, '--shader-cache', cache, '--progress', 'none', '-j', '2']
 
 
 def outputs(folder):

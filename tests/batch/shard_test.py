@@ -26,7 +26,7 @@ clean = {k: v for k, v in os.environ.items()
 
 
 def run(args, env=None, check=True):
-    p = subprocess.run([tool, jobs, '--shader-cache', cache, '--progress', 'none'] + args,
+    p = subprocess.run([tool, jobs, '--allow-root', scenes, '--shader-cache', cache, '--progress', 'none'] + args,
                        env=dict(clean, **(env or {})), capture_output=True, text=True)
     if check and p.returncode != 0:
         sys.exit(f'{args} {env}: exit {p.returncode}\n{p.stderr}')

@@ -79,5 +79,56 @@ if case == 'nul_in_output':
         nothing_written()
     check([facet, '-s', '16x16', '-o', os.path.join(work, 'x\u001b.png')], 2,
           r'<command line>: (-o|--output) = .*control characters are not allowed')
+elif case == 'output_outside':
+    path, intact = victim()
+    scene = scene_copy()
+    for template, why in [(path, 'absolute paths are not allowed'),
+                          ('../victim.txt', r'"\.\." is not allowed'),
+                          ('a/../../victim.png', r'"\.\." is not allowed')]:
+        jobs = jobs_file([{'scene': scene, 'output': template}])
+        run_batch(jobs, 2, r'jobs\.json: jobs\[0\]\.output = .*%s: outputs lie under the output '
+                  r'folder \(--allow-outside-output' % why)
+        assert intact()
+    # A folder inside the output folder that is a link to elsewhere.
+    elsewhere = os.path.join(work, 'elsewhere')
+    os.makedirs(elsewhere)
+    os.symlink(elsewhere, os.path.join(out, 'link'))
+    jobs = jobs_file([{'scene': scene, 'output': 'link/a.png', 'size': 16}])
+    run_batch(jobs, 2, r'jobs\[0\]\.output = "link/a\.png": "link/a\.png" leads out of the output '
+              r'folder .* through a symbolic link')
+    assert os.listdir(elsewhere) == []
+    # Allowed, the same job writes there.
+    run_batch(jobs, 0, r'1 rendered', ['--allow-outside-output'], timeout=120)
+    assert os.listdir(elsewhere) == ['a.png'], os.listdir(elsewhere)
+elif case == 'two_jobs_one_file':
+    scene = scene_copy()
+    os.makedirs(os.path.join(out, 'a'))
+    os.symlink('a', os.path.join(out, 'b'))
+    jobs = jobs_file([{'scene': scene, 'output': 'a/x.png', 'size': 16},
+                      {'scene': scene, 'output': 'b/x.png', 'size': 16}])
+    run_batch(jobs, 2, r'jobs\[1\]\.output = "b/x\.png": "b/x\.png" is also the output of jobs\[0\]')
+    assert os.listdir(os.path.join(out, 'a')) == []
+elif case == 'scene_outside':
+    # The job file's folder is work/jobs; scenes elsewhere are refused unless allowed.
+    jobs = os.path.join(work, 'jobs', 'jobs.json')
+    os.makedirs(os.path.dirname(jobs))
+    with open(jobs, 'w') as f:
+        json.dump({'jobs': [{'scene': '/etc/passwd', 'output': 'a.png'}]}, f)
+    p = run_batch(jobs, 2, r'jobs\.json: jobs\[0\]\.scene = "/etc/passwd": absolute paths are not '
+                  r'allowed')
+    with open(jobs, 'w') as f:
+        json.dump({'jobs': [{'scene': '../lecture_sphere.json', 'output': 'a.png'}]}, f)
+    scene_copy()
+    run_batch(jobs, 2, r'jobs\[0\]\.scene = "\.\./lecture_sphere\.json": "\.\." is not allowed')
+    # Allowed to read /etc/passwd, the message still does not show what is in it.
+    with open(jobs, 'w') as f:
+        json.dump({'jobs': [{'scene': '/etc/passwd', 'output': 'a.png'}]}, f)
+    p = run_batch(jobs, 2, r'cannot load the scene: /etc/passwd: line 1 = \(not shown\): not JSON',
+                  ['--allow-root', '/'])
+    assert b'root:' not in p.stderr, p.stderr
+    # With the scene's folder allowed, ".." resolves and the job renders.
+    with open(jobs, 'w') as f:
+        json.dump({'jobs': [{'scene': '../lecture_sphere.json', 'output': 'a.png', 'size': 16}]}, f)
+    run_batch(jobs, 0, r'1 rendered', ['--allow-root', work], timeout=120)
 else:
     sys.exit(f'unknown case {case}')

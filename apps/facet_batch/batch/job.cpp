@@ -21,6 +21,7 @@
 #include "facet/errors.hpp"
 #include "facet/scene_loader.hpp"
 #include "facet/strict_json.hpp"
+#include "gltf/uri_rules.hpp"
 
 namespace facet::batch {
 
@@ -120,6 +121,18 @@ class Reader {
       : source_(std::move(source)), baseDir_(std::move(baseDir)), options_(options) {
     outputDir_ = options_.outputDir.empty() ? std::filesystem::current_path()
                                             : std::filesystem::absolute(options_.outputDir);
+    outputDir_ = outputDir_.lexically_normal();
+    std::error_code error;
+    realOutputDir_ = std::filesystem::weakly_canonical(outputDir_, error);
+    if (error) realOutputDir_ = outputDir_;
+    const std::filesystem::path jobFolder = std::filesystem::weakly_canonical(
+        std::filesystem::absolute(baseDir_.empty() ? "." : baseDir_), error);
+    if (!error) sceneRoots_.push_back(jobFolder);
+    for (const std::filesystem::path& root : options_.sceneRoots) {
+      const std::filesystem::path real =
+          std::filesystem::weakly_canonical(std::filesystem::absolute(root), error);
+      if (!error) sceneRoots_.push_back(real);
+    }
   }
 
   JobList readJson(const std::string& text) {
@@ -324,9 +337,7 @@ class Reader {
     std::string key = name;
     std::filesystem::path file;
     if (name != kDefaultSceneName) {
-      file = std::filesystem::path(name);
-      if (file.is_relative()) file = baseDir_ / file;
-      file = file.lexically_normal();
+      file = scenePath(o, name);
       key = file.string();
     }
     if (const auto it = scenes_.find(key); it != scenes_.end()) return it->second;
@@ -343,6 +354,52 @@ class Reader {
       fail(o.path, *o.value, "cannot load the scene: " + std::string(e.what()));
     }
     return scenes_.emplace(key, std::move(loaded)).first->second;
+  }
+
+  // The rules of a glTF URI (gltf/uri_rules.hpp), relative to the job file's folder, unless
+  // options_.sceneRoots allows more; the path returned is absolute and normalised.
+  std::filesystem::path scenePath(const Origin& o, const std::string& name) const {
+    namespace fs = std::filesystem;
+    const bool roots = !options_.sceneRoots.empty();
+    const fs::path written(name);
+    if (written.is_absolute() && !roots)
+      fail(o.path, *o.value,
+           "absolute paths are not allowed: a scene path is relative to the job file's folder "
+           "(--allow-root DIR allows scene files in DIR)");
+    // Control characters, backslashes and schemes; ".." is checked below.
+    const std::size_t start = written.is_absolute() ? name.find_first_not_of('/') : 0;
+    if (const auto problem = gltf::uriProblem(
+            start == std::string::npos ? std::string() : name.substr(start), /*allowParent=*/true))
+      fail(o.path, *o.value, *problem);
+    if (!roots) {
+      for (const fs::path& part : written)
+        if (part == "..")
+          fail(o.path, *o.value,
+               "\"..\" is not allowed: scene files must lie inside the job file's folder "
+               "(--allow-root DIR allows scene files in DIR)");
+    }
+    const fs::path file = (written.is_absolute() ? written : baseDir_ / written).lexically_normal();
+    std::error_code error;
+    const fs::path real = fs::weakly_canonical(file, error);
+    bool inside = false;
+    for (const fs::path& root : sceneRoots_)
+      if (!error && isUnder(real, root)) inside = true;
+    if (!inside)
+      fail(o.path, *o.value,
+           "resolves outside the job file's folder" +
+               std::string(roots ? " and every --allow-root folder" : "") +
+               " (symbolic links are followed before the check)");
+    return file;
+  }
+
+  // `path` is `root` or lies below it (both canonical).
+  static bool isUnder(const std::filesystem::path& path, const std::filesystem::path& root) {
+    auto p = path.begin();
+    for (auto r = root.begin(); r != root.end(); ++r, ++p) {
+      if (r->empty()) continue;  // a trailing separator
+      if (p == path.end() || *p != *r) return false;
+    }
+    return true;
   }
 
   Camera camera(const Fields& f, const Scene& base, const std::string& prefix) {
@@ -579,7 +636,7 @@ class Reader {
              ".exr holds float images; use \"format\": \"float\" (or a .png path)");
       job.output = output;
 
-      const auto [it, inserted] = outputs_.emplace(output.string(), job.index);
+      const auto [it, inserted] = outputs_.emplace(realOutput(output).string(), job.index);
       if (!inserted) {
         const Job& other = jobs_[it->second];
         fail(outputField->path, *outputField->value,
@@ -604,13 +661,65 @@ class Reader {
     }
   }
 
-  std::filesystem::path resolveOutput(const Origin& field, const std::string& expanded) const {
+  std::filesystem::path resolveOutput(const Origin& field, const std::string& expanded) {
     std::filesystem::path output(expanded);
+    if (!options_.allowOutsideOutput) {
+      if (output.is_absolute())
+        fail(field.path, *field.value,
+             "\"" + expanded +
+                 "\": absolute paths are not allowed: outputs lie under the output folder "
+                 "(--allow-outside-output allows them)");
+      for (const std::filesystem::path& part : output)
+        if (part == "..")
+          fail(field.path, *field.value,
+               "\"" + expanded +
+                   "\": \"..\" is not allowed: outputs lie under the output folder "
+                   "(--allow-outside-output allows it)");
+    }
     if (output.is_relative()) output = outputDir_ / output;
     output = output.lexically_normal();
     if (!output.has_filename())
       fail(field.path, *field.value, "\"" + expanded + "\" names a folder, not a file");
+    if (!options_.allowOutsideOutput) {
+      // A folder on the way (or the file itself) may be a symbolic link that leads elsewhere.
+      std::filesystem::path real = realOutput(output);
+      std::error_code error;
+      bool resolved = true;
+      // A link at the file itself, dangling or not (weakly_canonical keeps a dangling one).
+      for (int hops = 0; std::filesystem::is_symlink(std::filesystem::symlink_status(real, error));
+           ++hops) {
+        const std::filesystem::path target = std::filesystem::read_symlink(real, error);
+        if (error || hops == 40) {
+          resolved = false;
+          break;
+        }
+        real = std::filesystem::weakly_canonical(real.parent_path() / target, error);
+        if (error) {
+          resolved = false;
+          break;
+        }
+      }
+      if (!resolved || !isUnder(real, realOutputDir_))
+        fail(field.path, *field.value,
+             "\"" + expanded + "\" leads out of the output folder " + outputDir_.string() +
+                 " through a symbolic link (" + real.string() +
+                 "; --allow-outside-output allows it)");
+    }
     return output;
+  }
+
+  // The output's folder with every symbolic link resolved, and its name: two jobs whose outputs
+  // have the same real path write one file. Folders are resolved once each.
+  std::filesystem::path realOutput(const std::filesystem::path& output) {
+    const std::string folder = output.parent_path().string();
+    auto it = realFolders_.find(folder);
+    if (it == realFolders_.end()) {
+      std::error_code error;
+      std::filesystem::path real = std::filesystem::weakly_canonical(output.parent_path(), error);
+      if (error) real = output.parent_path();
+      it = realFolders_.emplace(folder, std::move(real)).first;
+    }
+    return it->second / output.filename();
   }
 
   JobList finish() {
@@ -625,6 +734,9 @@ class Reader {
   std::filesystem::path baseDir_;
   JobFileOptions options_;
   std::filesystem::path outputDir_;
+  std::filesystem::path realOutputDir_;
+  std::vector<std::filesystem::path> sceneRoots_;  // canonical: the job file's folder, the others
+  std::unordered_map<std::string, std::filesystem::path> realFolders_;
   std::map<std::string, LoadedScene> scenes_;
   std::unordered_map<std::string, Camera> cameras_;
   std::unordered_map<std::string, std::shared_ptr<const std::vector<Light>>> lights_;

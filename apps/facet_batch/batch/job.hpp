@@ -39,6 +39,14 @@ struct JobList {
 struct JobFileOptions {
   // Relative output paths are resolved against this folder (empty: the current folder).
   std::filesystem::path outputDir;
+  // By default every output lies under outputDir: no absolute path, no "..", no symbolic link
+  // that leads out of it (docs/BATCH.md, "Where outputs and scenes may lie"). True lifts that.
+  bool allowOutsideOutput = false;
+  // By default a scene path follows the rules of a glTF URI, relative to the job file's folder:
+  // no absolute path, no "..", no scheme, no control character, and its real path (symbolic
+  // links resolved) inside that folder. Each folder here may hold scene files too; absolute
+  // paths and ".." are then allowed when they resolve inside one of them.
+  std::vector<std::filesystem::path> sceneRoots;
 };
 
 // Reads a job file: JSON Lines when the name ends in .jsonl or .ndjson, else JSON.

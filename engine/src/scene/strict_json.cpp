@@ -38,6 +38,28 @@ std::pair<std::size_t, std::string> lineAt(const std::string& text, std::size_t 
   return {line, lineText};
 }
 
+// Where the document's first value begins: after a UTF-8 byte order mark, white space and
+// comments (text.size() when there is none).
+std::size_t documentStart(const std::string& text) {
+  std::size_t i = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+      ++i;
+    } else if (text.compare(i, 2, "//") == 0) {
+      i = text.find('\n', i);
+      if (i == std::string::npos) return text.size();
+    } else if (text.compare(i, 2, "/*") == 0) {
+      i = text.find("*/", i + 2);
+      if (i == std::string::npos) return text.size();
+      i += 2;
+    } else {
+      return i;
+    }
+  }
+  return text.size();
+}
+
 std::string withoutExceptionId(const std::string& what) {
   const auto bracket = what.find("] ");
   if (what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
@@ -128,6 +150,12 @@ Json parseStrictJson(const std::string& text, const std::string& source,
     return Json::parse(text, std::ref(duplicates), /*allow_exceptions=*/true,
                        /*ignore_comments=*/true);
   } catch (const Json::parse_error& e) {
+    // A file that is not JSON at all (a job file naming /etc/passwd as its scene) is not quoted:
+    // its first line may be anything.
+    if (const std::size_t start = documentStart(text);
+        start < text.size() && text[start] != '{' && text[start] != '[')
+      throw InputError(source, lineField(lineAt(text, start).first), "(not shown)",
+                       "not JSON: a JSON document begins with { or [ (the text is not quoted)");
     // e.byte counts from 1 and points at (or just past) the offending character.
     const auto [line, lineText] = lineAt(text, e.byte == 0 ? 0 : e.byte - 1);
     throw InputError(source, lineField(line), "\"" + lineText + "\"",
