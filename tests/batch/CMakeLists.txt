@@ -24,3 +24,19 @@ foreach(case malformed unknown_field missing_scene unwritable_folder size_over_d
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.py
                    ${batch_tool} ${batch_scenes} ${batch_work}/bad ${case})
 endforeach()
+
+# docs/BATCH.md's cluster examples, taken from the page: its Slurm array script on a one-node
+# Slurm cluster the test starts (skipped where Slurm is not installed or cannot start), and its
+# Kubernetes Indexed Job, parsed and its command line run once per completion index.
+add_test(NAME batch.SlurmArrayOfTheDocsRendersEachJobOnceAndResumesARequeuedTask
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_test.py
+                 ${batch_tool} ${batch_scenes} ${PROJECT_SOURCE_DIR}/docs/BATCH.md
+                 ${batch_work}/slurm)
+set_tests_properties(batch.SlurmArrayOfTheDocsRendersEachJobOnceAndResumesARequeuedTask
+                     PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 240)
+add_test(NAME batch.KubernetesIndexedJobOfTheDocsShardsTheJobList
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kubernetes_manifest_test.py
+                 ${batch_tool} ${batch_scenes} ${PROJECT_SOURCE_DIR}/docs/BATCH.md
+                 ${batch_work}/kubernetes)
+set_tests_properties(batch.KubernetesIndexedJobOfTheDocsShardsTheJobList
+                     PROPERTIES LABELS kubernetes SKIP_RETURN_CODE 77)
