@@ -130,5 +130,26 @@ elif case == 'scene_outside':
     with open(jobs, 'w') as f:
         json.dump({'jobs': [{'scene': '../lecture_sphere.json', 'output': 'a.png', 'size': 16}]}, f)
     run_batch(jobs, 0, r'1 rendered', ['--allow-root', work], timeout=120)
+elif case == 'escaped_messages':
+    # An escape sequence in a field name must not reach the terminal, nor bytes that are not
+    # UTF-8; a 5,000-character value is cut to its first 200 characters.
+    scene = write('esc.json', json.dumps({'objects': [{'\u001b[2J\u001b]0;owned\u0007': 1}]}))
+    p = check([facet, scene, '-o', os.path.join(out, 'x.png')], 2,
+              r'esc\.json: objects\[0\]\.\\u001b\[2J\\u001b\]0;owned\\u0007 = 1: unknown field')
+    assert b'\x1b' not in p.stderr and b'\x07' not in p.stderr, p.stderr
+    with open(os.path.join(work.encode(), b'bad\xff\x1bname.json'), 'w') as f:
+        f.write('{"objects": 1}')
+    p = check([facet, os.path.join(work.encode(), b'bad\xff\x1bname.json'), '-o',
+               os.path.join(out, 'x.png')], 2, r'bad\\xff\\u001bname\.json: objects = 1')
+    assert b'\x1b' not in p.stderr and b'\xff' not in p.stderr, p.stderr
+    long_uri = 'a' * 5000 + '.bin'
+    model = write('long.gltf', json.dumps({'asset': {'version': '2.0'},
+                                           'buffers': [{'uri': long_uri, 'byteLength': 4}]}))
+    p = check([facet, model, '-o', os.path.join(out, 'x.png')], 2, r'long\.gltf: ')
+    line = p.stderr.decode().strip()
+    assert long_uri not in line and len(line) < 1500, line
+    jobs = jobs_file([{'scene': scene_copy(), 'output': 'a.png', '\u001b[31mred': 1}])
+    p = run_batch(jobs, 2, r'jobs\[0\]\.\\u001b\[31mred = 1: unknown field')
+    assert b'\x1b' not in p.stderr
 else:
     sys.exit(f'unknown case {case}')

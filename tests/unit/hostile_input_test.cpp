@@ -1,5 +1,5 @@
 // Input written to do harm, at the engine's API: file names that end early or carry control
-// characters.
+// characters; messages that would print escape sequences.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -47,6 +47,72 @@ TEST(OutputPath, WriteImageRefusesANameWithANulAndWritesNothing) {
                           std::filesystem::directory_iterator()),
             1);
   std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace facet
+
+namespace facet {
+namespace {
+
+// ---- Messages print input text escaped and cut (docs/LIMITS.md, "Messages") ------------
+
+TEST(Printable, ControlCharactersAndInvalidUtf8AreEscaped) {
+  EXPECT_EQ(printable("plain text", 200), "plain text");
+  EXPECT_EQ(printable("\x1b[2Jred", 200), "\\u001b[2Jred");
+  EXPECT_EQ(printable(std::string("a\0b", 3), 200), "a\\u0000b");
+  EXPECT_EQ(printable("tab\tnew\nline\x7f", 200), "tab\\u0009new\\u000aline\\u007f");
+  EXPECT_EQ(printable("bad \xff byte", 200), "bad \\xff byte");
+  EXPECT_EQ(printable("\xc3\xa9t\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82", 200),
+            "\xc3\xa9t\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82");  // UTF-8 stays as it is
+  EXPECT_EQ(printable("\xc0\xaf", 200), "\\xc0\\xaf");           // overlong '/'
+  EXPECT_EQ(printable("\xed\xa0\x80", 200), "\\xed\\xa0\\x80");  // a surrogate
+  EXPECT_EQ(printable("\xe2\x82", 200), "\\xe2\\x82");           // cut short
+  EXPECT_EQ(printable("\xc2\x9b"
+                      "31m",
+                      200),
+            "\\u009b31m");  // C1 CSI
+  EXPECT_EQ(printable("abc\xe2\x80\xae"
+                      "cba",
+                      200),
+            "abc\\u202ecba");  // right-to-left override
+}
+
+TEST(Printable, LongTextKeepsItsFirstCharactersAndSaysHowLongItWas) {
+  EXPECT_EQ(printable(std::string(200, 'a'), 200), std::string(200, 'a'));
+  EXPECT_EQ(printable(std::string(5000, 'a'), 200),
+            std::string(200, 'a') + "... (5000 characters)");
+  // Characters, not bytes: 201 two-byte characters.
+  std::string accents;
+  for (int i = 0; i < 201; ++i) accents += "\xc3\xa9";
+  const std::string cut = printable(accents, 200);
+  EXPECT_EQ(cut, accents.substr(0, 400) + "... (201 characters)");
+}
+
+TEST(Printable, PrintingTwiceChangesNothing) {
+  const std::string once = printable("\x1b]0;title\x07 \xff", 200);
+  EXPECT_EQ(printable(once, 200), once);
+}
+
+TEST(InputErrorMessage, NamesAndValuesAreEscapedAndCutOnce) {
+  const InputError e("scene.json", "objects[0].\x1b[2J", std::string(5000, 'u'), "unknown field");
+  const std::string what = e.what();
+  EXPECT_EQ(what, "scene.json: objects[0].\\u001b[2J = " + std::string(200, 'u') +
+                      "... (5000 characters): unknown field");
+  EXPECT_EQ(what.find('\x1b'), std::string::npos);
+  // The accessors keep the text as given, so a message built from them is escaped once.
+  EXPECT_EQ(e.field(), "objects[0].\x1b[2J");
+  EXPECT_EQ(e.value().size(), 5000u);
+  EXPECT_EQ(e.why(), "unknown field");
+  const InputError again("jobs.json", "jobs[0].scene", "\"s.json\"",
+                         std::string("cannot load the scene: ") + e.what());
+  EXPECT_NE(std::string(again.what()).find("objects[0].\\u001b[2J"), std::string::npos);
+}
+
+TEST(InputErrorMessage, TheReasonIsCutAtItsOwnLimit) {
+  const InputError e("a", "b", "c", std::string(3000, 'r'));
+  EXPECT_EQ(std::string(e.what()),
+            "a: b = c: " + std::string(kPrintedReasonLimit, 'r') + "... (3000 characters)");
 }
 
 }  // namespace

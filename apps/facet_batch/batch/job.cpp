@@ -73,13 +73,6 @@ std::string listWords(const Words& words) {
   return text;
 }
 
-// The "why" of an InputError, without its "source: field = value: " head.
-std::string reasonOf(const InputError& e) {
-  const std::string what = e.what();
-  const std::size_t head = e.source().size() + 2 + e.field().size() + 3 + e.value().size() + 2;
-  return head <= what.size() ? what.substr(head) : what;
-}
-
 Json parseJson(const std::string& text, const std::string& source, const std::string& prefix,
                std::size_t firstLine) {
   return parseStrictJson(text, source, {prefix, "jobs", firstLine});
@@ -423,7 +416,7 @@ class Reader {
         path = it != f.camera.end() ? it->second.path + rest.substr(key.size())
                                     : jsonMember(path, rest);
       }
-      throw InputError(source_, path, e.value(), reasonOf(e));
+      throw InputError(source_, path, e.value(), e.why());
     }
   }
 
@@ -446,7 +439,7 @@ class Reader {
     } catch (const InputError& e) {
       const std::string& field = e.field();
       const std::string path = field.rfind("lights", 0) == 0 ? o->path + field.substr(6) : o->path;
-      throw InputError(source_, path, e.value(), reasonOf(e));
+      throw InputError(source_, path, e.value(), e.why());
     }
   }
 

@@ -99,12 +99,8 @@ class WriterPool {
   }
 
   static std::string whyOf(const std::exception& e) {
-    if (const auto* input = dynamic_cast<const InputError*>(&e)) {
-      const std::string what = input->what();
-      const std::size_t head =
-          input->source().size() + 2 + input->field().size() + 3 + input->value().size() + 2;
-      if (head <= what.size()) return what.substr(head);
-    }
+    if (const auto* input = dynamic_cast<const InputError*>(&e))
+      return printable(input->why(), kPrintedReasonLimit);
     return e.what();
   }
 
