@@ -27,12 +27,13 @@ struct PipelineKey {
   // stage reads the uniform blocks). Picks the shader modules, not a constant.
   std::uint32_t packedSlots = 0;
   std::uint32_t gouraudClampVertex = 0;  // spec constant 8: GouraudClamp::Vertex (Gouraud only)
+  std::uint32_t samples = 1;             // VkSampleCountFlagBits of the colour and depth targets
 
   bool operator==(const PipelineKey& other) const {
     return std::memcmp(this, &other, sizeof(PipelineKey)) == 0;
   }
 };
-static_assert(sizeof(PipelineKey) == 13 * sizeof(std::uint32_t), "PipelineKey must not pad");
+static_assert(sizeof(PipelineKey) == 14 * sizeof(std::uint32_t), "PipelineKey must not pad");
 
 struct PipelineKeyHash {
   std::size_t operator()(const PipelineKey& key) const noexcept {

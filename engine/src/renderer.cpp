@@ -92,8 +92,10 @@ struct RenderTarget {
   int width = 0;
   int height = 0;
   OutputFormat format = OutputFormat::Rgba8;
-  vk::Image2D color;
-  vk::Image2D depth;
+  int samples = 1;
+  vk::Image2D color;        // single-sampled: the image read back (the resolve target with MSAA)
+  vk::Image2D depth;        // with `samples` samples
+  vk::Image2D multisample;  // samples > 1: the colour drawn into, resolved into `color`
   vk::Buffer readback;
 };
 
@@ -347,7 +349,8 @@ struct Renderer::Impl {
   void ensureTarget(FrameSlot& slot, const RenderSettings& settings) {
     RenderTarget& target = slot.target;
     if (target.width == settings.width && target.height == settings.height &&
-        target.format == settings.format && target.color.get() != VK_NULL_HANDLE)
+        target.format == settings.format && target.samples == settings.samples &&
+        target.color.get() != VK_NULL_HANDLE)
       return;
     const auto w = static_cast<std::uint32_t>(settings.width);
     const auto h = static_cast<std::uint32_t>(settings.height);
@@ -363,13 +366,21 @@ struct Renderer::Impl {
     target.width = settings.width;
     target.height = settings.height;
     target.format = settings.format;
+    target.samples = settings.samples;
+    const auto samples = static_cast<VkSampleCountFlagBits>(settings.samples);
+    if (settings.samples > 1) {
+      target.multisample =
+          vk::Image2D(context, w, h, format,
+                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                      VK_IMAGE_ASPECT_COLOR_BIT, samples);
+    }
     target.color =
         vk::Image2D(context, w, h, format,
                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                     VK_IMAGE_ASPECT_COLOR_BIT);
-    target.depth =
-        vk::Image2D(context, w, h, VK_FORMAT_D32_SFLOAT,
-                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+    target.depth = vk::Image2D(context, w, h, VK_FORMAT_D32_SFLOAT,
+                               VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                               VK_IMAGE_ASPECT_DEPTH_BIT, samples);
     target.readback = vk::Buffer(context, VkDeviceSize{w} * h * bytesPerPixel(settings.format),
                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT);
   }
@@ -392,6 +403,15 @@ struct Renderer::Impl {
     if (settings.height < 1 || settings.height > limit)
       throw InputError("<render settings>", "height", std::to_string(settings.height),
                        "must be in [1, " + std::to_string(limit) + "] on " + context.deviceName());
+    if (settings.samples != 1 && settings.samples != 4)
+      throw InputError("<render settings>", "samples", std::to_string(settings.samples),
+                       "must be 1 or 4");
+    const VkPhysicalDeviceLimits& limits = context.properties().limits;
+    const VkSampleCountFlags counts =
+        limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
+    if ((counts & static_cast<VkSampleCountFlags>(settings.samples)) == 0)
+      throw DeviceError(std::to_string(settings.samples) +
+                        " samples per pixel are not supported by " + context.deviceName());
   }
 
   FrameSlot* freeSlot() {
@@ -488,6 +508,7 @@ struct Renderer::Impl {
                                    : 0u;
       key.blend = object.translucent() ? 1u : 0u;
       key.colorFormat = static_cast<std::uint32_t>(vulkanFormat(settings.format));
+      key.samples = static_cast<std::uint32_t>(settings.samples);
       key.flatInGeometryStage = key.method == static_cast<std::uint32_t>(ShadingMethod::Flat) &&
                                         flatStrategy == FlatStrategy::GeometryStage
                                     ? 1u
@@ -609,6 +630,14 @@ struct Renderer::Impl {
         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
         VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    if (target.samples > 1) {
+      vk::imageBarrier(
+          cmd, target.multisample.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
+          VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    }
     vk::imageBarrier(
         cmd, target.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
@@ -625,6 +654,15 @@ struct Renderer::Impl {
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     color.clearValue.color = {
         {scene.background.r, scene.background.g, scene.background.b, scene.background.a}};
+    if (target.samples > 1) {
+      // Drawn into the multisampled image, averaged into the single-sampled one at the end of
+      // the pass; the samples themselves need not be stored.
+      color.imageView = target.multisample.view();
+      color.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+      color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+      color.resolveImageView = target.color.view();
+      color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = target.depth.view();
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;

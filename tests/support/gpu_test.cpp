@@ -52,20 +52,22 @@ void GpuTest::TearDown() {
 }
 
 Image GpuTest::render(const Scene& scene, int width, int height,
-                      std::optional<ShadingMethod> method, OutputFormat format) {
+                      std::optional<ShadingMethod> method, OutputFormat format, int samples) {
   RenderSettings settings;
   settings.width = width;
   settings.height = height;
   settings.method = method;
   settings.format = format;
+  settings.samples = samples;
   return renderer().render(scene, settings);
 }
 
 Image GpuTest::renderAndCompare(const Scene& scene, int width, int height,
-                                std::optional<ShadingMethod> method, OutputFormat format) {
-  Image image = render(scene, width, height, method, format);
+                                std::optional<ShadingMethod> method, OutputFormat format,
+                                int samples) {
+  Image image = render(scene, width, height, method, format, samples);
   const oracle::ReferenceImage expected =
-      oracle::renderReference(scene, width, height, method, format);
+      oracle::renderReference(scene, width, height, method, format, samples);
   EXPECT_TRUE(matchesReference(image, expected));
   return image;
 }

@@ -29,9 +29,9 @@ class GpuTest : public ::testing::Test {
   // suite's tolerances. Returns the device image for further checks.
   Image renderAndCompare(const Scene& scene, int width, int height,
                          std::optional<ShadingMethod> method = {},
-                         OutputFormat format = OutputFormat::Rgba8);
+                         OutputFormat format = OutputFormat::Rgba8, int samples = 1);
   Image render(const Scene& scene, int width, int height, std::optional<ShadingMethod> method = {},
-               OutputFormat format = OutputFormat::Rgba8);
+               OutputFormat format = OutputFormat::Rgba8, int samples = 1);
 };
 
 template <typename Param>

@@ -63,6 +63,9 @@ struct RenderSettings {
   // (closed outward-wound mesh, opaque, wholly beyond the near plane): the image is the same,
   // byte for byte, and the hidden half is never shaded. Off only to measure what it saves.
   bool cullHiddenFaces = true;
+  // Samples per pixel: 1, or 4 (multisampling: coverage and depth per sample at the standard
+  // 4x positions of the Vulkan spec, shading once per pixel, averaged into the image).
+  int samples = 1;
 };
 
 constexpr int kMaxFramesInFlight = 8;

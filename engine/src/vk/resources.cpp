@@ -36,7 +36,7 @@ void Buffer::write(const void* data, VkDeviceSize bytes, VkDeviceSize offset) {
 }
 
 Image2D::Image2D(const Context& context, std::uint32_t width, std::uint32_t height, VkFormat format,
-                 VkImageUsageFlags usage, VkImageAspectFlags aspect)
+                 VkImageUsageFlags usage, VkImageAspectFlags aspect, VkSampleCountFlagBits samples)
     : format_(format), width_(width), height_(height) {
   VkDevice device = context.device();
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -45,7 +45,7 @@ Image2D::Image2D(const Context& context, std::uint32_t width, std::uint32_t heig
   info.extent = {width, height, 1};
   info.mipLevels = 1;
   info.arrayLayers = 1;
-  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.samples = samples;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;

@@ -35,7 +35,8 @@ class Image2D {
  public:
   Image2D() = default;
   Image2D(const Context& context, std::uint32_t width, std::uint32_t height, VkFormat format,
-          VkImageUsageFlags usage, VkImageAspectFlags aspect);
+          VkImageUsageFlags usage, VkImageAspectFlags aspect,
+          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
   VkImage get() const { return image_.get(); }
   VkImageView view() const { return view_.get(); }

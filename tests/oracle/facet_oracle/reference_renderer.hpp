@@ -75,9 +75,16 @@ inline constexpr double kDepthTieTolerance = 1e-5;
 // Renders `scene` at width x height. `methodOverride` replaces every object's method, as
 // RenderSettings::method does. Objects with a null mesh are skipped. A mesh whose normals are
 // missing (size differs from positions) gets unweighted averaged normals computed here.
+// `samples` 4: multisampling as RenderSettings::samples, at the standard 4x sample positions.
 ReferenceImage renderReference(const facet::Scene& scene, int width, int height,
                                std::optional<facet::ShadingMethod> methodOverride = {},
-                               facet::OutputFormat format = facet::OutputFormat::Rgba8);
+                               facet::OutputFormat format = facet::OutputFormat::Rgba8,
+                               int samples = 1);
+
+// The Vulkan spec's standard sample locations for 4 samples (VkPhysicalDeviceLimits::
+// standardSampleLocations), in 1/256 pixel from the pixel's top-left corner, y down.
+inline constexpr glm::i64vec2 kStandardSamplePositions4[4] = {
+    {96, 32}, {224, 96}, {32, 160}, {160, 224}};
 
 // The flat-shading normal of an eye-space triangle: cross(e1 - e0, e2 - e0) normalised (oriented
 // by its winding, so it faces the eye when the triangle is front-facing), or zero for a

@@ -133,9 +133,14 @@ struct TriangleDraw {
 
 class Rasterizer {
  public:
+  // `sample`: where in the pixel coverage and depth are evaluated, in 1/256 pixel from its
+  // top-left corner (the centre for one sample per pixel); attributes are always evaluated at
+  // the pixel centre, as a multisampled draw without sample shading does.
   Rasterizer(const facet::Scene& scene, int width, int height,
-             std::optional<facet::ShadingMethod> methodOverride, facet::OutputFormat format)
+             std::optional<facet::ShadingMethod> methodOverride, facet::OutputFormat format,
+             glm::i64vec2 sample = {kHalfPixel, kHalfPixel})
       : scene_(scene),
+        sample_(sample),
         width_(width),
         height_(height),
         methodOverride_(methodOverride),
@@ -368,17 +373,19 @@ class Rasterizer {
     const auto minY = std::min({s[0].y, s[1].y, s[2].y});
     const auto maxY = std::max({s[0].y, s[1].y, s[2].y});
     const int x0 = static_cast<int>(
-        std::max<std::int64_t>(0, -floorDiv(-(minX - kHalfPixel), kSubpixelSteps)));  // ceil
+        std::max<std::int64_t>(0, -floorDiv(-(minX - sample_.x), kSubpixelSteps)));  // ceil
     const int x1 = static_cast<int>(
-        std::min<std::int64_t>(width_ - 1, floorDiv(maxX - kHalfPixel, kSubpixelSteps)));
-    const int y0 = static_cast<int>(
-        std::max<std::int64_t>(0, -floorDiv(-(minY - kHalfPixel), kSubpixelSteps)));
+        std::min<std::int64_t>(width_ - 1, floorDiv(maxX - sample_.x, kSubpixelSteps)));
+    const int y0 =
+        static_cast<int>(std::max<std::int64_t>(0, -floorDiv(-(minY - sample_.y), kSubpixelSteps)));
     const int y1 = static_cast<int>(
-        std::min<std::int64_t>(height_ - 1, floorDiv(maxY - kHalfPixel, kSubpixelSteps)));
+        std::min<std::int64_t>(height_ - 1, floorDiv(maxY - sample_.y, kSubpixelSteps)));
     if (x0 > x1 || y0 > y1) return;
 
-    const std::int64_t startX = x0 * kSubpixelSteps + kHalfPixel;
-    const std::int64_t startY = y0 * kSubpixelSteps + kHalfPixel;
+    const std::int64_t startX = x0 * kSubpixelSteps + sample_.x;
+    const std::int64_t startY = y0 * kSubpixelSteps + sample_.y;
+    // From the sample to the pixel centre, per edge (the edge functions are linear).
+    const glm::i64vec2 toCentre = glm::i64vec2(kHalfPixel, kHalfPixel) - sample_;
     std::array<Edge, 3> edges;
     for (int k = 0; k < 3; ++k) {
       const ScreenVertex& from = s[static_cast<std::size_t>((k + 1) % 3)];
@@ -398,7 +405,15 @@ class Rasterizer {
           const std::array<double, 3> lambda = {static_cast<double>(e[0]) * invArea,
                                                 static_cast<double>(e[1]) * invArea,
                                                 static_cast<double>(e[2]) * invArea};
-          fragment(draw, triangle, front, x, y, s, v, lambda);
+          std::array<double, 3> centre = lambda;
+          if (toCentre != glm::i64vec2(0)) {
+            for (std::size_t k = 0; k < 3; ++k) {
+              const std::int64_t atCentre = e[k] + (edges[k].stepX / kSubpixelSteps) * toCentre.x +
+                                            (edges[k].stepY / kSubpixelSteps) * toCentre.y;
+              centre[k] = static_cast<double>(atCentre) * invArea;
+            }
+          }
+          fragment(draw, triangle, front, x, y, s, v, lambda, centre);
         }
         for (std::size_t k = 0; k < 3; ++k) e[k] += edges[k].stepX;
       }
@@ -408,7 +423,7 @@ class Rasterizer {
 
   void fragment(const ObjectDraw& draw, const TriangleDraw& triangle, bool front, int x, int y,
                 const std::array<ScreenVertex, 3>& s, const std::array<const ClipVertex*, 3>& v,
-                const std::array<double, 3>& lambda) {
+                const std::array<double, 3>& lambda, const std::array<double, 3>& centre) {
     // Depth is linear in screen space, as Vulkan interpolates z_ndc.
     const double z = lambda[0] * s[0].z + lambda[1] * s[1].z + lambda[2] * s[2].z;
     if (!(z >= 0.0 && z <= 1.0)) return;
@@ -425,7 +440,7 @@ class Rasterizer {
     if (!(z < depth_[p])) return;
 
     // Perspective-correct weights for the attributes.
-    std::array<double, 3> w = {lambda[0] * s[0].invW, lambda[1] * s[1].invW, lambda[2] * s[2].invW};
+    std::array<double, 3> w = {centre[0] * s[0].invW, centre[1] * s[1].invW, centre[2] * s[2].invW};
     const double sum = w[0] + w[1] + w[2];
     for (double& wk : w) wk /= sum;
 
@@ -477,6 +492,7 @@ class Rasterizer {
   }
 
   const facet::Scene& scene_;
+  glm::i64vec2 sample_;
   int width_;
   int height_;
   std::optional<facet::ShadingMethod> methodOverride_;
@@ -505,11 +521,55 @@ glm::dvec3 flatNormal(const glm::dvec3& e0, const glm::dvec3& e1, const glm::dve
 
 ReferenceImage renderReference(const facet::Scene& scene, int width, int height,
                                std::optional<facet::ShadingMethod> methodOverride,
-                               facet::OutputFormat format) {
+                               facet::OutputFormat format, int samples) {
   assert(width > 0 && height > 0);
-  Rasterizer rasterizer(scene, width, height, methodOverride, format);
-  for (const int object : drawOrder(scene)) rasterizer.drawObject(object);
-  return rasterizer.finish();
+  assert(samples == 1 || samples == 4);
+  if (samples == 1) {
+    Rasterizer rasterizer(scene, width, height, methodOverride, format);
+    for (const int object : drawOrder(scene)) rasterizer.drawObject(object);
+    return rasterizer.finish();
+  }
+  // Multisampling: every sample has its own coverage, depth test and blend, so each sample
+  // position is a pass of its own over the whole scene; the colour of a triangle at a pixel is
+  // evaluated at the pixel centre in every pass. Then the resolve: the mean of the samples as
+  // the target stores them (an 8-bit target averages its stored values, an sRGB one in linear).
+  std::vector<ReferenceImage> passes;
+  for (const glm::i64vec2& position : kStandardSamplePositions4) {
+    Rasterizer rasterizer(scene, width, height, methodOverride, format, position);
+    for (const int object : drawOrder(scene)) rasterizer.drawObject(object);
+    passes.push_back(rasterizer.finish());
+  }
+  ReferenceImage image = std::move(passes[0]);
+  const std::size_t pixels = image.color.size();
+  for (std::size_t i = 0; i < pixels; ++i) {
+    glm::dvec4 sum(0.0);
+    bool sameTriangle = true;
+    for (std::size_t k = 0; k < passes.size(); ++k) {
+      const ReferenceImage& pass = k == 0 ? image : passes[k];
+      if (!image.rgba8.empty()) {
+        std::array<std::uint8_t, 4> stored;
+        std::copy_n(pass.rgba8.begin() + static_cast<std::ptrdiff_t>(4 * i), 4, stored.begin());
+        sum += dequantise(stored, format);
+      } else {
+        sum += pass.color[i];
+      }
+      if (k > 0) {
+        sameTriangle = sameTriangle && pass.triangleId[i] == image.triangleId[i];
+        image.nearEdge[i] |= pass.nearEdge[i];
+        image.nearSilhouette[i] |= pass.nearSilhouette[i];
+        image.nearDepthTie[i] |= pass.nearDepthTie[i];
+      }
+    }
+    const glm::dvec4 mean = sum / static_cast<double>(passes.size());
+    if (!sameTriangle) image.nearEdge[i] = 1;
+    image.color[i] = mean;
+    if (!image.rgba8.empty()) {
+      const std::array<std::uint8_t, 4> stored = quantise(mean, format);
+      std::copy(stored.begin(), stored.end(),
+                image.rgba8.begin() + static_cast<std::ptrdiff_t>(4 * i));
+    }
+  }
+  return image;
 }
 
 }  // namespace facet::oracle
