@@ -8,6 +8,12 @@ target_compile_definitions(facet_batch_tests PRIVATE FACET_SOURCE_DIR="${PROJECT
 gtest_discover_tests(facet_batch_tests DISCOVERY_TIMEOUT 60)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The manifest test parses YAML with Debian's python3-yaml (scripts/setup.sh), which only the
+# system interpreter has when another Python (pyenv, a venv) comes first on PATH.
+find_program(FACET_YAML_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT FACET_YAML_PYTHON)
+  set(FACET_YAML_PYTHON ${Python3_EXECUTABLE})
+endif()
 set(batch_tool $<TARGET_FILE:facet_batch>)
 set(batch_scenes ${PROJECT_SOURCE_DIR}/scenes)
 set(batch_work ${CMAKE_CURRENT_BINARY_DIR}/work)
@@ -35,7 +41,7 @@ add_test(NAME batch.SlurmArrayOfTheDocsRendersEachJobOnceAndResumesARequeuedTask
 set_tests_properties(batch.SlurmArrayOfTheDocsRendersEachJobOnceAndResumesARequeuedTask
                      PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 240)
 add_test(NAME batch.KubernetesIndexedJobOfTheDocsShardsTheJobList
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kubernetes_manifest_test.py
+         COMMAND ${FACET_YAML_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/kubernetes_manifest_test.py
                  ${batch_tool} ${batch_scenes} ${PROJECT_SOURCE_DIR}/docs/BATCH.md
                  ${batch_work}/kubernetes)
 set_tests_properties(batch.KubernetesIndexedJobOfTheDocsShardsTheJobList
