@@ -205,6 +205,12 @@ int run(int argc, char** argv) {
       options.scene ? std::filesystem::path(*options.scene).stem().string() : "facet-default";
   std::filesystem::path output = options.output.value_or(
       stem + (settings.format == facet::OutputFormat::Rgba32F ? ".exr" : ".png"));
+  // Whether the image can be written at all is known before rendering.
+  if (const auto problem = facet::outputPathProblem(std::filesystem::absolute(output).string()))
+    badFlag("--output", output.string(), *problem);
+  if (const auto problem = facet::outputFormatProblem(output, settings.format))
+    badFlag(options.output ? "--output" : "--format", output.string(),
+            *problem + " (-f float writes .exr by default)");
   // EXR, JPEG, TIFF: the image module loads while the device starts (PNG needs none).
   if (facet::writeNeedsImageModule(output, settings.format)) facet::preloadImageIo();
 

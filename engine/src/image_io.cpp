@@ -70,6 +70,10 @@ std::vector<std::filesystem::path> moduleCandidates() {
 #ifdef FACET_IMAGE_MODULE_BUILD_PATH
   paths.emplace_back(FACET_IMAGE_MODULE_BUILD_PATH);
 #endif
+  // A program of its own, linked to an installed engine: the module where Facet was installed.
+#ifdef FACET_IMAGE_MODULE_INSTALL_PATH
+  paths.emplace_back(FACET_IMAGE_MODULE_INSTALL_PATH);
+#endif
   return paths;
 }
 
@@ -147,8 +151,8 @@ const image_module::Table& imageModule() {
   if (m.table == nullptr)
     throw std::runtime_error(std::string("cannot load Facet's image module ") + kModuleName +
                              ", which reads and writes every image file; it belongs beside the "
-                             "program or in ../lib/facet from it (FACET_IMAGE_MODULE names "
-                             "another); tried: " +
+                             "program, in ../lib/facet from it or in Facet's installed lib/facet "
+                             "(FACET_IMAGE_MODULE names another); tried: " +
                              m.why);
   return *m.table;
 }
@@ -202,6 +206,29 @@ std::optional<std::string> outputPathProblem(const std::string& path) {
     if (u == 0) return "a NUL character is not allowed in a file name";
     if (u < 0x20 || u == 0x7f) return "control characters are not allowed in a file name";
   }
+  if (path.size() > kMaxPathBytes)
+    return "the path is " + std::to_string(path.size()) + " bytes; the file system takes at most " +
+           std::to_string(kMaxPathBytes);
+  const std::filesystem::path whole(path);
+  const std::string name = whole.filename().string();
+  for (const std::filesystem::path& part : whole.parent_path()) {
+    const std::string folder = part.string();
+    if (folder.size() > kMaxFileNameBytes)
+      return "the folder name \"" + folder + "\" is " + std::to_string(folder.size()) +
+             " bytes; the file system takes at most " + std::to_string(kMaxFileNameBytes);
+  }
+  if (name.size() > kMaxOutputNameBytes)
+    return "the file name \"" + name + "\" is " + std::to_string(name.size()) +
+           " bytes; an output's name may have at most " + std::to_string(kMaxOutputNameBytes) +
+           " (the file system takes " + std::to_string(kMaxFileNameBytes) +
+           ", less the temporary's prefix .tmp-<pid>-)";
+  return std::nullopt;
+}
+
+std::optional<std::string> outputFormatProblem(const std::filesystem::path& path,
+                                               OutputFormat format) {
+  if (format == OutputFormat::Rgba32F && hasExtension(path, {".png", ".jpg", ".jpeg"}))
+    return "a float image needs .exr or .tif (PNG and JPEG hold 8 bits a channel)";
   return std::nullopt;
 }
 
@@ -213,6 +240,8 @@ void writeImage(const std::filesystem::path& path, const Image& image,
                 const ImageWriteOptions& options) {
   const std::string where = path.string();
   if (const auto problem = outputPathProblem(where))
+    throw InputError(where, "output path", where, *problem);
+  if (const auto problem = outputFormatProblem(path, image.format))
     throw InputError(where, "output path", where, *problem);
   if (image.width <= 0 || image.height <= 0)
     throw InputError(where, "image",

@@ -151,5 +151,22 @@ elif case == 'escaped_messages':
     jobs = jobs_file([{'scene': scene_copy(), 'output': 'a.png', '\u001b[31mred': 1}])
     p = run_batch(jobs, 2, r'jobs\[0\]\.\\u001b\[31mred = 1: unknown field')
     assert b'\x1b' not in p.stderr
+elif case == 'names_the_file_system_cannot_take':
+    scene = scene_copy()
+    long_name = 'n' * 250 + '.png'
+    jobs = jobs_file([{'scene': scene, 'output': 'fine.png', 'size': 16},
+                      {'scene': scene, 'output': long_name, 'size': 16}])
+    run_batch(jobs, 2, r'jobs\[1\]\.output = .*is 254 bytes; an output\'s name may have at most 242')
+    nothing_written()
+    jobs = jobs_file([{'scene': scene, 'output': 'f' * 300 + '/a.png', 'size': 16}])
+    run_batch(jobs, 2, r'jobs\[0\]\.output = .*is 300 bytes; the file system takes at most 255')
+    check([facet, '-s', '16x16', '-o', os.path.join(out, long_name)], 2,
+          r'<command line>: (-o|--output) = .*an output\'s name may have at most 242')
+    # A float image in a PNG would silently be 8-bit: an error in both tools.
+    check([facet, '-s', '16x16', '-f', 'float', '-o', os.path.join(out, 'f.png')], 2,
+          r'--output = .*f\.png: a float image needs \.exr or \.tif')
+    jobs = jobs_file([{'scene': scene, 'output': 'f.png', 'format': 'float', 'size': 16}])
+    run_batch(jobs, 2, r'jobs\[0\]\.format = "float": float images need \.exr or \.tif')
+    nothing_written()
 else:
     sys.exit(f'unknown case {case}')

@@ -1,5 +1,5 @@
-// Input written to do harm, at the engine's API: file names that end early or carry control
-// characters; messages that would print escape sequences.
+// Input written to do harm, at the engine's API: file names that end early, carry control
+// characters or are too long for the file system; messages that would print escape sequences.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -113,6 +113,45 @@ TEST(InputErrorMessage, TheReasonIsCutAtItsOwnLimit) {
   const InputError e("a", "b", "c", std::string(3000, 'r'));
   EXPECT_EQ(std::string(e.what()),
             "a: b = c: " + std::string(kPrintedReasonLimit, 'r') + "... (3000 characters)");
+}
+
+}  // namespace
+}  // namespace facet
+
+namespace facet {
+namespace {
+
+// ---- Names the file system cannot take, and formats a file type cannot hold ------------
+
+TEST(OutputPath, NamesTheFileSystemCannotTakeAreAProblem) {
+  EXPECT_FALSE(outputPathProblem("out/" + std::string(kMaxOutputNameBytes - 4, 'a') + ".png"));
+  const auto name = outputPathProblem("out/" + std::string(kMaxOutputNameBytes - 3, 'a') + ".png");
+  ASSERT_TRUE(name);
+  EXPECT_NE(name->find("is 243 bytes; an output's name may have at most 242"), std::string::npos)
+      << *name;
+  const auto folder = outputPathProblem(std::string(256, 'f') + "/a.png");
+  ASSERT_TRUE(folder);
+  EXPECT_NE(folder->find("is 256 bytes; the file system takes at most 255"), std::string::npos);
+  std::string deep;
+  while (deep.size() <= kMaxPathBytes) deep += std::string(100, 'd') + "/";
+  const auto path = outputPathProblem(deep + "a.png");
+  ASSERT_TRUE(path);
+  EXPECT_NE(path->find("the file system takes at most 4095"), std::string::npos);
+}
+
+TEST(OutputPath, AFloatImageNeedsExrOrTiff) {
+  EXPECT_TRUE(outputFormatProblem("a.png", OutputFormat::Rgba32F));
+  EXPECT_TRUE(outputFormatProblem("a.JPG", OutputFormat::Rgba32F));
+  EXPECT_FALSE(outputFormatProblem("a.exr", OutputFormat::Rgba32F));
+  EXPECT_FALSE(outputFormatProblem("a.tif", OutputFormat::Rgba32F));
+  EXPECT_FALSE(outputFormatProblem("a.png", OutputFormat::Rgba8));
+  Image floats;
+  floats.width = floats.height = 1;
+  floats.format = OutputFormat::Rgba32F;
+  floats.floats = {0.5f, 0.5f, 0.5f, 1.0f};
+  EXPECT_THROW(writeImage(std::filesystem::temp_directory_path() / "facet-float.png", floats),
+               InputError);
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() / "facet-float.png"));
 }
 
 }  // namespace

@@ -673,6 +673,8 @@ class Reader {
     output = output.lexically_normal();
     if (!output.has_filename())
       fail(field.path, *field.value, "\"" + expanded + "\" names a folder, not a file");
+    if (const auto problem = outputPathProblem(output.string()))
+      fail(field.path, *field.value, "\"" + expanded + "\": " + *problem);
     if (!options_.allowOutsideOutput) {
       // A folder on the way (or the file itself) may be a symbolic link that leads elsewhere.
       std::filesystem::path real = realOutput(output);

@@ -1,6 +1,7 @@
 // CPU-side images: what the renderer reads back and what the tools write. Row 0 is the top row.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -57,8 +58,17 @@ void preloadImageIo();
 bool writeNeedsImageModule(const std::filesystem::path& path, OutputFormat format);
 
 // Why `path` may not be written as an image, or nothing: a NUL or other control character in
-// the name (a NUL would end the name the system sees before the extension that was checked).
+// the name (a NUL would end the name the system sees before the extension that was checked), a
+// folder name longer than kMaxFileNameBytes, a file name longer than kMaxOutputNameBytes (its
+// temporary ".tmp-<pid>-<name>" must fit too), or a path longer than kMaxPathBytes.
 std::optional<std::string> outputPathProblem(const std::string& path);
+// Why an image of `format` cannot be written to `path`'s file type, or nothing: a float image
+// needs .exr or .tif (PNG and JPEG hold 8 bits a channel).
+std::optional<std::string> outputFormatProblem(const std::filesystem::path& path,
+                                               OutputFormat format);
+inline constexpr std::size_t kMaxFileNameBytes = 255;  // NAME_MAX of Linux's file systems
+inline constexpr std::size_t kMaxOutputNameBytes = kMaxFileNameBytes - 13;  // ".tmp-" pid "-"
+inline constexpr std::size_t kMaxPathBytes = 4095;                          // PATH_MAX - 1
 
 // The format follows the extension (.png, .exr, .jpg, .tif, ...). A path outputPathProblem
 // refuses is an InputError.
