@@ -15,6 +15,7 @@
 #include "facet/image.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene_loader.hpp"
+#include "facet/strict_json.hpp"
 
 namespace {
 
@@ -167,6 +168,11 @@ int run(int argc, char** argv) {
     return kExitOk;
   }
   facet::Scene scene;
+  // A FIFO or a device given as the input would block or never end: refused before opening.
+  if (options.scene) {
+    if (const auto problem = facet::specialFileProblem(*options.scene, "scene or glTF file"))
+      throw facet::InputError(*options.scene, "file", *options.scene, *problem);
+  }
   if (options.scene && facet::isGltfPath(*options.scene)) {
     facet::GltfModel model = facet::loadGltf(*options.scene, options.gltf);
     if (!options.quiet) {
@@ -241,6 +247,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto done = facet::cli::handleVersion(argc, argv, "facet")) return *done;
   try {
     return run(argc, argv);
   } catch (const facet::InputError& e) {

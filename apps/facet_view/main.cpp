@@ -21,6 +21,7 @@
 #include "facet/renderer.hpp"
 #include "facet/scene_loader.hpp"
 #include "facet/scene_writer.hpp"
+#include "facet/strict_json.hpp"
 #include "frame_clock.hpp"
 #include "script.hpp"
 
@@ -388,6 +389,11 @@ int run(int argc, char** argv) {
   const Options options = parse(argc, argv);
   // Bad input is reported before anything opens a window.
   facet::Scene scene;
+  // A FIFO or a device given as the input would block or never end: refused before opening.
+  if (options.scene) {
+    if (const auto problem = facet::specialFileProblem(*options.scene, "scene or glTF file"))
+      throw facet::InputError(*options.scene, "file", *options.scene, *problem);
+  }
   if (options.scene && facet::isGltfPath(*options.scene)) {
     facet::GltfModel model = facet::loadGltf(*options.scene, {});
     for (const std::string& warning : model.warnings)
@@ -528,6 +534,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto done = facet::cli::handleVersion(argc, argv, "facet_view")) return *done;
   try {
     return run(argc, argv);
   } catch (const facet::InputError& e) {

@@ -168,5 +168,29 @@ elif case == 'names_the_file_system_cannot_take':
     jobs = jobs_file([{'scene': scene, 'output': 'f.png', 'format': 'float', 'size': 16}])
     run_batch(jobs, 2, r'jobs\[0\]\.format = "float": float images need \.exr or \.tif')
     nothing_written()
+elif case == 'special_files':
+    # A FIFO with no writer would block the reader forever; each is refused at once.
+    fifo = os.path.join(work, 'pipe.json')
+    os.mkfifo(fifo)
+    check([facet, fifo, '-o', os.path.join(out, 'x.png')], 2,
+          r'pipe\.json: file = .*pipe\.json: is a FIFO \(named pipe\), not a scene or glTF file',
+          timeout=20)
+    gltf_fifo = os.path.join(work, 'pipe.gltf')
+    os.mkfifo(gltf_fifo)
+    check([facet, gltf_fifo, '-o', os.path.join(out, 'x.png')], 2, r'is a FIFO', timeout=20)
+    model_scene = write('models.json', json.dumps({'models': [{'file': 'pipe.gltf'}]}))
+    check([facet, model_scene, '-o', os.path.join(out, 'x.png')], 2,
+          r'models\.json: models\[0\]\.file = "pipe\.gltf": is a FIFO \(named pipe\), not a glTF file',
+          timeout=20)
+    check([facet, '/dev/zero', '-o', os.path.join(out, 'x.png')], 2,
+          r'/dev/zero: file = /dev/zero: is a character device', timeout=20)
+    check([facet, work, '-o', os.path.join(out, 'x.png')], 2, r'is a directory', timeout=20)
+    jobs_fifo = os.path.join(work, 'jobs-pipe.json')
+    os.mkfifo(jobs_fifo)
+    check([batch, jobs_fifo, '-o', out, '--progress', 'none'], 2,
+          r'jobs-pipe\.json: file = .*: is a FIFO \(named pipe\), not a job file', timeout=20)
+    jobs = jobs_file([{'scene': 'pipe.json', 'output': 'a.png'}])
+    run_batch(jobs, 2, r'jobs\[0\]\.scene = "pipe\.json": cannot load the scene: .*is a FIFO', timeout=20)
+    nothing_written()
 else:
     sys.exit(f'unknown case {case}')

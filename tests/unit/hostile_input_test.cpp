@@ -1,14 +1,22 @@
 // Input written to do harm, at the engine's API: file names that end early, carry control
-// characters or are too long for the file system; messages that would print escape sequences.
+// characters or are too long for the file system; messages that would print escape sequences;
+// FIFOs and devices given as input files.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <future>
 #include <string>
 
 #include "facet/errors.hpp"
 #include "facet/image.hpp"
+#include "facet/scene_loader.hpp"
+#include "facet/strict_json.hpp"
 
 namespace facet {
 namespace {
@@ -152,6 +160,75 @@ TEST(OutputPath, AFloatImageNeedsExrOrTiff) {
   EXPECT_THROW(writeImage(std::filesystem::temp_directory_path() / "facet-float.png", floats),
                InputError);
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() / "facet-float.png"));
+}
+
+// ---- FIFOs, devices and folders are refused before they are opened ---------------------
+
+class SpecialFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ =
+        std::filesystem::temp_directory_path() / ("facet-special-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(folder_);
+    std::filesystem::create_directories(folder_);
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+  std::filesystem::path fifo(const std::string& name) {
+    const auto path = folder_ / name;
+    EXPECT_EQ(::mkfifo(path.c_str(), 0600), 0);
+    return path;
+  }
+  // Runs `load` on a thread; if it has not returned within 10 s (it waits for a writer), opens
+  // `pipe` for writing to let it go, and fails.
+  std::string errorWithin(const std::function<void()>& load, const std::filesystem::path& pipe) {
+    auto result = std::async(std::launch::async, [&] {
+      try {
+        load();
+      } catch (const InputError& e) {
+        return std::string(e.what());
+      }
+      return std::string("(no error)");
+    });
+    if (result.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+      const int fd = ::open(pipe.c_str(), O_WRONLY | O_NONBLOCK);
+      ADD_FAILURE() << "blocked on " << pipe;
+      if (fd >= 0) ::close(fd);
+    }
+    return result.get();
+  }
+  std::filesystem::path folder_;
+};
+
+TEST_F(SpecialFiles, AFifoSceneFileIsRefusedAtOnce) {
+  const auto pipe = fifo("scene.json");
+  const std::string error = errorWithin([&] { loadSceneFile(pipe); }, pipe);
+  EXPECT_EQ(error, pipe.string() + ": file = " + pipe.string() +
+                       ": is a FIFO (named pipe), not a scene file");
+}
+
+TEST_F(SpecialFiles, AFifoOrFolderAsAModelFileIsRefusedNamingTheField) {
+  const auto pipe = fifo("model.gltf");
+  std::filesystem::create_directory(folder_ / "folder.glb");
+  std::ofstream(folder_ / "scene.json") << R"({"models": [{"file": "model.gltf"}]})";
+  std::string error = errorWithin([&] { loadSceneFile(folder_ / "scene.json"); }, pipe);
+  EXPECT_NE(error.find("scene.json: models[0].file = \"model.gltf\": is a FIFO (named pipe), not "
+                       "a glTF file"),
+            std::string::npos)
+      << error;
+  std::ofstream(folder_ / "scene.json") << R"({"models": [{"file": "folder.glb"}]})";
+  error = errorWithin([&] { loadSceneFile(folder_ / "scene.json"); }, pipe);
+  EXPECT_NE(error.find("models[0].file = \"folder.glb\": is a directory, not a glTF file"),
+            std::string::npos)
+      << error;
+}
+
+TEST_F(SpecialFiles, DevicesAreNamedForWhatTheyAre) {
+  EXPECT_EQ(specialFileProblem("/dev/null", "scene file"),
+            "is a character device, not a scene file");
+  EXPECT_EQ(specialFileProblem(folder_, "scene file"), "is a directory, not a scene file");
+  EXPECT_FALSE(specialFileProblem(folder_ / "missing.json", "scene file"));
+  std::ofstream(folder_ / "plain.json") << "{}";
+  EXPECT_FALSE(specialFileProblem(folder_ / "plain.json", "scene file"));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -42,5 +43,12 @@ std::string quotedJson(const nlohmann::ordered_json& value);
 // is then its size where the file system reports one).
 std::string readInputFile(const std::filesystem::path& path, std::uintmax_t maxBytes,
                           const std::string& kind, const std::string& hint = "");
+
+// Why `path` is not a file to read as a `kind` ("scene file", "glTF file"), or nothing: a
+// folder, a FIFO, a socket or a device (reading a FIFO would wait for a writer forever; a device
+// may never end). Found with stat(), without opening it; a missing file is not a problem here
+// (the reader names it).
+std::optional<std::string> specialFileProblem(const std::filesystem::path& path,
+                                              const std::string& kind);
 
 }  // namespace facet

@@ -694,6 +694,7 @@ class SceneReader {
     }
     if (!inside)
       fail(field, value, "resolves outside the scene file's folder and every allowed root");
+    if (const auto problem = specialFileProblem(path, "glTF file")) fail(field, value, *problem);
     return path;
   }
 

@@ -1,8 +1,13 @@
 #include "facet/strict_json.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 #include <algorithm>
 #include <cstddef>
-#include <fstream>
 #include <functional>
 #include <set>
 #include <string_view>
@@ -192,6 +197,27 @@ std::string quotedJson(const Json& value) {
   return text;
 }
 
+std::optional<std::string> specialFileProblem(const std::filesystem::path& path,
+                                              const std::string& kind) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) return std::nullopt;
+  const char* what = nullptr;
+  if (S_ISDIR(info.st_mode))
+    what = "a directory";
+  else if (S_ISFIFO(info.st_mode))
+    what = "a FIFO (named pipe)";
+  else if (S_ISSOCK(info.st_mode))
+    what = "a socket";
+  else if (S_ISCHR(info.st_mode))
+    what = "a character device";
+  else if (S_ISBLK(info.st_mode))
+    what = "a block device";
+  else if (!S_ISREG(info.st_mode))
+    what = "not a regular file";
+  if (!what) return std::nullopt;
+  return "is " + std::string(what) + ", not a " + kind;
+}
+
 std::string readInputFile(const std::filesystem::path& path, std::uintmax_t maxBytes,
                           const std::string& kind, const std::string& hint) {
   const std::string name = path.string();
@@ -202,22 +228,39 @@ std::string readInputFile(const std::filesystem::path& path, std::uintmax_t maxB
   if (error || !std::filesystem::exists(status)) {
     throw InputError(name, "file", name, "no such file");
   }
-  if (std::filesystem::is_directory(status)) {
-    throw InputError(name, "file", name, "is a directory, not a " + kind);
-  }
+  // A FIFO or a device is refused before it is opened (opening one may block or act).
+  if (const auto problem = specialFileProblem(path, kind))
+    throw InputError(name, "file", name, *problem);
   const std::uintmax_t size = std::filesystem::file_size(path, error);
   if (!error && size > maxBytes) {
     throw InputError(name, "file", std::to_string(size) + " bytes", tooLarge);
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name, "file", name, "cannot be opened for reading");
+  // O_NONBLOCK: if the path was replaced by a FIFO since the check, open() does not wait for a
+  // writer, and fstat() below sees it.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw InputError(name, "file", name, "cannot be opened for reading");
+  struct stat opened {};
+  if (::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+    ::close(fd);
+    throw InputError(name, "file", name, "is not a regular file, not a " + kind);
+  }
   std::string text;
   char chunk[1 << 14];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > maxBytes) throw InputError(name, "file", name, tooLarge);
+  for (;;) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      ::close(fd);
+      throw InputError(name, "file", name, "read error");
+    }
+    if (n == 0) break;
+    text.append(chunk, static_cast<std::size_t>(n));
+    if (text.size() > maxBytes) {
+      ::close(fd);
+      throw InputError(name, "file", name, tooLarge);
+    }
   }
-  if (in.bad()) throw InputError(name, "file", name, "read error");
+  ::close(fd);
   return text;
 }
 
