@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
-project(Facet VERSION 0.1.0 LANGUAGES CXX)
+project(Facet VERSION 1.0.0
+        DESCRIPTION "Flat, Gouraud and Phong shading in Vulkan, on lavapipe or a GPU"
+        LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -10,6 +12,7 @@ option(FACET_SANITIZE "Build Facet's own code with AddressSanitizer and Undefine
 option(FACET_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FACET_BUILD_STUDY "Build the speed / accuracy study tool (apps/facet_study)" ON)
 option(FACET_FUZZ "Build only the loaders' libFuzzer target (clang; scripts/fuzz.sh)" OFF)
+option(BUILD_SHARED_LIBS "Build the engine as a shared library (libfacet_engine.so)" OFF)
 
 if(FACET_FUZZ)
   find_package(glm REQUIRED)
@@ -34,6 +37,12 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
 include(cmake/FacetWarnings.cmake)
+include(GNUInstallDirs)
+# Installed programs find a shared engine relative to themselves, so the tree can be moved.
+file(RELATIVE_PATH FACET_BIN_TO_LIB "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${FACET_BIN_TO_LIB}")
+# The image module's place under the prefix: the programs look in ../lib/facet from bin/.
+set(FACET_IMAGE_MODULE_DIR lib/facet)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
@@ -46,3 +55,6 @@ if(FACET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# install(), FacetConfig.cmake, facet.pc, CPack (.deb), the API reference (Doxygen).
+include(cmake/FacetPackaging.cmake)

@@ -19,6 +19,7 @@ packages=(
   python3                                       # benchmark driver
   python3-matplotlib                            # the study's charts (scripts/study.sh)
   python3-yaml                                  # docs/BATCH.md's Kubernetes manifest, parsed by its test
+  doxygen                                       # the API reference (docs/Doxyfile), built warning-free by its test
   # A one-node Slurm cluster for the test of docs/BATCH.md's array script (tests/batch); the
   # test starts and stops its own daemons in a scratch folder, the packages' services stay off.
   slurm-wlm slurmctld slurmd slurm-client munge

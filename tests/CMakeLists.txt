@@ -34,3 +34,6 @@ add_subdirectory(batch)
 
 # Hostile input to the tools: confined outputs and scenes, special files, limits.
 add_subdirectory(hostile)
+
+# The installed library: headers alone, the API reference, install + find_package + .deb.
+add_subdirectory(packaging)

@@ -4,11 +4,17 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 
+#include "facet/device_info.hpp"
 #include "facet/errors.hpp"
+#include "facet/renderer.hpp"
+#include "facet/version.hpp"
 
 namespace facet::cli {
 
@@ -54,6 +60,36 @@ inline std::pair<int, int> parseSize(const std::string& flag, const std::string&
   if (x == std::string::npos) badFlag(flag, text, "expected WxH, e.g. 512x512");
   return {static_cast<int>(parseInteger(flag, text.substr(0, x), minimum, maximum)),
           static_cast<int>(parseInteger(flag, text.substr(x + 1), minimum, maximum))};
+}
+
+// `--version` anywhere on the command line: prints "facet <tool> <version>" and, with --verbose
+// (or -v) as well, the Vulkan device and driver the tool would render with (the usual device
+// choice: $FACET_DEVICE, else lavapipe). Every main() calls this first:
+//   if (const auto done = facet::cli::handleVersion(argc, argv, "facet")) return *done;
+// Returns the exit status when --version was given (0; 1 when --verbose finds no device).
+inline std::optional<int> handleVersion(int argc, char** argv, const char* tool) {
+  bool version = false;
+  bool verbose = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--version") version = true;
+    if (arg == "--verbose" || arg == "-v") verbose = true;
+  }
+  if (!version) return std::nullopt;
+  std::printf("facet %s %s\n", tool, kVersion);
+  if (!verbose) return 0;
+  std::fflush(stdout);
+  try {
+    const Renderer renderer;
+    const DeviceInfo device = deviceInfo(renderer);
+    std::printf("device: %s (%s, Vulkan %s)\ndriver: %s, %s\n", device.name.c_str(),
+                device.type.c_str(), device.apiVersion.c_str(), device.driverName.c_str(),
+                device.driverInfo.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: device error: %s\n", tool, e.what());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace facet::cli

@@ -283,6 +283,7 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto done = facet::cli::handleVersion(argc, argv, "facet_batch")) return *done;
   const auto start = std::chrono::steady_clock::now();
   try {
     return run(argc, argv, start);

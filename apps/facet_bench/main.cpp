@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "facet/errors.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene.hpp"
@@ -178,6 +179,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto done = facet::cli::handleVersion(argc, argv, "facet_bench")) return *done;
   try {
     return run(argc, argv);
   } catch (const facet::InputError& e) {

@@ -1032,6 +1032,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto done = facet::cli::handleVersion(argc, argv, "facet_study")) return *done;
   try {
     return run(argc, argv);
   } catch (const facet::InputError& e) {
