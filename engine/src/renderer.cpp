@@ -121,6 +121,16 @@ struct DrawItem {
   PipelineKey key;
 };
 
+// The inverse transpose of ModelView's 3x3, times cbrt |det| (in double): the same for every
+// uniform scale of the scene, so that the zero-normal test in shade() does not depend on the
+// scene's size (a scale of 1e6 would otherwise shrink every normal below it). The CPU
+// reference (tests/oracle transforms.cpp) and the auto estimate apply the same factor.
+glm::mat3 normalMatrixOf(const glm::mat4& modelView) {
+  const glm::dmat3 m{glm::dmat4(modelView)};
+  const double scale = std::cbrt(std::abs(glm::determinant(m)));
+  return glm::mat3(glm::inverseTranspose(m) * scale);
+}
+
 // True when none of the object's back faces can be seen, so culling them leaves every pixel as
 // it is: the mesh is closed with outward winding, the object is opaque, and the whole bounding
 // sphere lies beyond the near plane (so the camera is outside the mesh and nothing of it is
@@ -486,7 +496,7 @@ struct Renderer::Impl {
       const glm::mat4 modelView = view * object.model;
       gpu::ObjectData data{};
       data.modelView = modelView;
-      data.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(modelView)));
+      data.normalMatrix = glm::mat4(normalMatrixOf(modelView));
       data.front = toGpu(object.material);
       data.back = toGpu(object.backMaterial.value_or(object.material));
 

@@ -277,7 +277,9 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
                           std::max(1, static_cast<int>(static_cast<double>(height) * scale)));
   }
   const glm::dmat4 modelView = glm::dmat4(scene.camera.view()) * glm::dmat4(object.model);
-  const glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(modelView));
+  // As the renderer's: scaled by cbrt |det| so that it does not depend on the scene's size.
+  const glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(modelView)) *
+                                  std::cbrt(std::abs(glm::determinant(glm::dmat3(modelView))));
   const glm::dmat4 projection(
       scene.camera.projectionZeroToOne(static_cast<float>(width) / static_cast<float>(height)));
   const bool perspective = scene.camera.projection == Camera::Projection::Perspective;

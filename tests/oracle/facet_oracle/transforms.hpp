@@ -28,8 +28,11 @@ glm::dmat4 projectionMatrix(const facet::Camera& camera, double aspect);
 // View * object.model.
 glm::dmat4 modelViewMatrix(const facet::Scene& scene, const facet::Object& object);
 
-// Inverse transpose of the upper-left 3x3 of `modelView`: carries normals to eye space. Differs
-// from the upper 3x3 of `modelView` itself as soon as the scale is non-uniform.
+// Inverse transpose of the upper-left 3x3 of `modelView`, times cbrt |det|: carries normals to
+// eye space. Differs from the upper 3x3 of `modelView` itself as soon as the scale is
+// non-uniform. The factor makes it independent of a uniform scale (a unit normal stays unit
+// under rotation and uniform scale), so that the zero-normal test of the equation means the
+// same at every scene size, as the renderer does it.
 glm::dmat3 normalMatrix(const glm::dmat4& modelView);
 
 // NDC x/y -> framebuffer pixel coordinates (y down, pixel (i, j) covers [i, i+1) x [j, j+1)).

@@ -68,7 +68,9 @@ glm::dmat4 modelViewMatrix(const facet::Scene& scene, const facet::Object& objec
 }
 
 glm::dmat3 normalMatrix(const glm::dmat4& modelView) {
-  return glm::transpose(glm::inverse(glm::dmat3(modelView)));
+  const glm::dmat3 m(modelView);
+  const double scale = std::cbrt(std::abs(glm::determinant(m)));
+  return glm::transpose(glm::inverse(m)) * scale;
 }
 
 glm::dvec2 ndcToFramebuffer(const glm::dvec2& ndc, int width, int height) {
