@@ -75,7 +75,8 @@ include_dir=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --variable=incl
 static_flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs --static facet)
 step "pkg-config --cflags --libs facet: $flags"
 # shellcheck disable=SC2086  # the flags are words
-c++ -std=c++20 -O1 "$source_dir/examples/render_scene.cpp" -o "$scratch/render_scene_pc" $static_flags
+c++ -std=c++20 -O1 "$source_dir/examples/render_scene.cpp" -o "$scratch/render_scene_pc" $static_flags \
+  -Wl,-rpath,"$prefix/lib"  # a shared engine outside the loader's default paths
 "$scratch/render_scene_pc" - "$scratch/scene_pc.png" >/dev/null
 
 # 5. The .deb: facet on PATH from the unpacked package.
