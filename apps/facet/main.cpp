@@ -13,6 +13,7 @@
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
 #include "facet/image.hpp"
+#include "facet/limits.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene_loader.hpp"
 #include "facet/strict_json.hpp"
@@ -211,6 +212,16 @@ int run(int argc, char** argv) {
       options.scene ? std::filesystem::path(*options.scene).stem().string() : "facet-default";
   std::filesystem::path output = options.output.value_or(
       stem + (settings.format == facet::OutputFormat::Rgba32F ? ".exr" : ".png"));
+  // Memory: the image and the scene's meshes within the budget of one image (docs/LIMITS.md).
+  const std::uint64_t imageBytes =
+      facet::imageMemoryBytes(settings.width, settings.height, settings.format);
+  const std::uint64_t meshBytes = facet::sceneMeshMemoryBytes(scene);
+  if (imageBytes + meshBytes > facet::kImageMemoryBudget)
+    badFlag("--size", std::to_string(settings.width) + "x" + std::to_string(settings.height),
+            "needs about " + facet::mebibytes(imageBytes + meshBytes) + " (" +
+                facet::mebibytes(imageBytes) + " for the image, " + facet::mebibytes(meshBytes) +
+                " for the meshes); one image may use at most " +
+                facet::mebibytes(facet::kImageMemoryBudget) + " (docs/LIMITS.md)");
   // Whether the image can be written at all is known before rendering.
   if (const auto problem = facet::outputPathProblem(std::filesystem::absolute(output).string()))
     badFlag("--output", output.string(), *problem);

@@ -191,6 +191,7 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
   facet::batch::JobFileOptions fileOptions;
   if (options.outputDir) fileOptions.outputDir = *options.outputDir;
   fileOptions.allowOutsideOutput = options.allowOutsideOutput;
+  fileOptions.framesInFlight = options.framesInFlight;
   for (const std::string& root : options.sceneRoots) fileOptions.sceneRoots.emplace_back(root);
   const facet::batch::JobList list = facet::batch::loadJobFile(*options.jobFile, fileOptions);
   const facet::batch::Shard shard = facet::batch::chooseShard(options.shard, options.shardCount,

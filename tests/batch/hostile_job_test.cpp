@@ -216,5 +216,114 @@ TEST(SceneConfinement, AFileThatIsNotJsonIsNotQuoted) {
   EXPECT_FALSE(contains(error, "/bin/bash")) << error;
 }
 
+// ---- Work is linear, and limits are checked before the work --------------------------
+
+std::string jobsText(std::size_t n, bool lines) {
+  std::string text = lines ? "" : R"({"jobs": [)";
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string job =
+        R"({"scene": "@default", "size": 8, "output": "o/)" + std::to_string(i) + R"(.png"})";
+    text += lines ? job + "\n" : (i ? "," : "") + job;
+  }
+  return lines ? text : text + "]}";
+}
+
+JobFileWork workOf(const std::string& text, bool lines, std::size_t* jobs = nullptr) {
+  JobFileWork work;
+  JobFileOptions options{"/batch-out"};
+  options.work = &work;
+  const JobList list = parseJobs(text, "jobs.json", lines, kScenes, options);
+  if (jobs) *jobs = list.jobs.size();
+  return work;
+}
+
+TEST(JobFileWork, AJsonArrayOfJobsIsReadInWorkLinearInItsLength) {
+  for (const bool lines : {false, true}) {
+    std::size_t jobs = 0;
+    const JobFileWork small = workOf(jobsText(1'000, lines), lines, &jobs);
+    EXPECT_EQ(jobs, 1'000u);
+    const JobFileWork large = workOf(jobsText(10'000, lines), lines, &jobs);
+    EXPECT_EQ(jobs, 10'000u);
+    // Each job is 4 values (the object, scene, size, output); the array and {"jobs"} add 2.
+    EXPECT_EQ(large.jsonValues, 40'000u + (lines ? 0 : 2)) << lines;
+    EXPECT_EQ(small.jsonValues, 4'000u + (lines ? 0 : 2)) << lines;
+    EXPECT_EQ(large.entriesCounted, 10'000u);
+    EXPECT_EQ(large.imagesExpanded, 10'000u);
+  }
+}
+
+TEST(JobFileWork, AFileOverTheImageLimitIsRefusedBeforeExpandingAny) {
+  // 1,001 entries of 1,000 views each: 1,001,000 images.
+  std::string text = R"({"jobs": [)";
+  for (int i = 0; i < 1'001; ++i)
+    text += std::string(i ? "," : "") + R"({"scene": "@default", "output": "e)" +
+            std::to_string(i) + R"(/{view}.png", "turntable": {"views": 1000}})";
+  text += "]}";
+  JobFileWork work;
+  JobFileOptions options{"/batch-out"};
+  options.work = &work;
+  try {
+    parseJobs(text, "jobs.json", false, kScenes, options);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "jobs.json: jobs[1000] = (1000000 images before it, 1000 in it): the file makes "
+              "more than 1000000 images (counted before expanding any)");
+  }
+  EXPECT_EQ(work.entriesCounted, 1'001u);
+  EXPECT_EQ(work.imagesExpanded, 0u);
+  // A sweep that multiplies past it, and views from the defaults, are counted the same way.
+  EXPECT_TRUE(contains(
+      errorOf(R"({"defaults": {"turntable": {"views": 1000}}, "jobs": [{"scene": "@default",
+        "output": "{view}_{index}.png", "sweep": {"size": )" +
+              [] {
+                std::string sizes = "[";
+                for (int i = 1; i <= 1001; ++i) sizes += (i > 1 ? "," : "") + std::to_string(i);
+                return sizes + "]";
+              }() +
+              "}}]}"),
+      "jobs[0] = (0 images before it, more than 1000000 in it): the file makes more than 1000000 "
+      "images"));
+}
+
+TEST(JobFileWork, AnImageOverTheMemoryBudgetIsRefusedBeforeExpanding) {
+  JobFileWork work;
+  JobFileOptions options{"/batch-out"};
+  options.work = &work;
+  try {
+    parseJobs(R"({"jobs": [{"scene": "@default", "output": "big.png", "size": 16384}]})",
+              "jobs.json", false, kScenes, options);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "jobs.json: jobs[0].size = 16384x16384: needs about 5121 MiB (5120 MiB for the "
+              "rgba8 image, 1 MiB for the scene's meshes); one image may use at most 4096 MiB "
+              "(docs/LIMITS.md)");
+  }
+  EXPECT_EQ(work.imagesExpanded, 0u);
+  // Float at 8192 x 8192 is over it too; 8-bit at 8192 x 8192 is within it.
+  EXPECT_TRUE(
+      contains(errorOf(R"({"jobs": [{"scene": "@default", "output": "f.exr", "size": 8192}]})"),
+               "needs about"));
+  EXPECT_EQ(parseJobs(R"({"jobs": [{"scene": "@default", "output": "a.png", "size": 8192}]})",
+                      "jobs.json", false, kScenes, JobFileOptions{"/batch-out"})
+                .jobs.size(),
+            1u);
+}
+
+TEST(JobFileWork, FramesInFlightOfTheLargestImageCountAgainstTheRunsBudget) {
+  // 7000 x 7000 float is 3178 MiB: one fits an image's budget, three in flight do not fit a run's.
+  const std::string text = R"({"jobs": [{"scene": "@default", "output": "f.exr", "size": 7000}]})";
+  const std::string error = errorOf(text);
+  EXPECT_TRUE(contains(error, "jobs.json: jobs = 1 scenes: the run needs about")) << error;
+  EXPECT_TRUE(contains(error,
+                       "for 3 frames in flight of the largest image); one run may use at "
+                       "most 8192 MiB"))
+      << error;
+  JobFileOptions one{"/batch-out"};
+  one.framesInFlight = 1;
+  EXPECT_EQ(parseJobs(text, "jobs.json", false, kScenes, one).jobs.size(), 1u);
+}
+
 }  // namespace
 }  // namespace facet::batch

@@ -6,7 +6,7 @@ if(FACET_FUZZ)
   set(engine ${PROJECT_SOURCE_DIR}/engine)
   file(GLOB loader_sources CONFIGURE_DEPENDS
     ${engine}/src/scene/*.cpp ${engine}/src/geometry/*.cpp ${engine}/src/gltf/*.cpp)
-  list(APPEND loader_sources ${engine}/src/errors.cpp)
+  list(APPEND loader_sources ${engine}/src/errors.cpp ${engine}/src/limits.cpp)
   set(fuzz_flags -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
   add_library(facet_loaders STATIC ${loader_sources})
   target_include_directories(facet_loaders PUBLIC ${engine}/include PRIVATE ${engine}/src)

@@ -192,5 +192,13 @@ elif case == 'special_files':
     jobs = jobs_file([{'scene': 'pipe.json', 'output': 'a.png'}])
     run_batch(jobs, 2, r'jobs\[0\]\.scene = "pipe\.json": cannot load the scene: .*is a FIFO', timeout=20)
     nothing_written()
+elif case == 'memory_budget':
+    # Refused before anything is allocated, with the figure (docs/LIMITS.md, "Memory budgets").
+    check([facet, '-s', '16384x16384', '-o', os.path.join(out, 'big.png')], 2,
+          r'<command line>: --size = 16384x16384: needs about 5[0-9]+ MiB .*one image may use at '
+          r'most 4096 MiB')
+    jobs = jobs_file([{'scene': '@default', 'output': 'big.png', 'size': 16384}])
+    run_batch(jobs, 2, r'jobs\[0\]\.size = 16384x16384: needs about 5[0-9]+ MiB')
+    nothing_written()
 else:
     sys.exit(f'unknown case {case}')

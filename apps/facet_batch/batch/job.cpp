@@ -19,6 +19,7 @@
 
 #include "batch/output_template.hpp"
 #include "facet/errors.hpp"
+#include "facet/limits.hpp"
 #include "facet/scene_loader.hpp"
 #include "facet/strict_json.hpp"
 #include "gltf/uri_rules.hpp"
@@ -74,8 +75,9 @@ std::string listWords(const Words& words) {
 }
 
 Json parseJson(const std::string& text, const std::string& source, const std::string& prefix,
-               std::size_t firstLine) {
-  return parseStrictJson(text, source, {prefix, "jobs", firstLine});
+               std::size_t firstLine, JobFileWork* work) {
+  return parseStrictJson(text, source,
+                         {prefix, "jobs", firstLine, work ? &work->jsonValues : nullptr});
 }
 
 // A job field as written, and where: layers (defaults, the job, a sweep value) replace each
@@ -129,7 +131,7 @@ class Reader {
   }
 
   JobList readJson(const std::string& text) {
-    const Json root = parseJson(text, source_, "", 1);
+    const Json root = parseJson(text, source_, "", 1, options_.work);
     Fields defaults;
     const Json* jobs = &root;
     if (root.is_object()) {
@@ -148,6 +150,11 @@ class Reader {
     if (!jobs->is_array())
       fail(root.is_object() ? "jobs" : "(document)", *jobs,
            "expected an array of jobs [{...}, ...] (or an object with \"jobs\")");
+    std::vector<std::pair<const Json*, std::string>> entries;
+    entries.reserve(jobs->size());
+    for (std::size_t i = 0; i < jobs->size(); ++i)
+      entries.emplace_back(&(*jobs)[i], jsonElement("jobs", i));
+    countImages(entries, root.is_object() ? root.find("defaults") : root.end(), root.end());
     for (std::size_t i = 0; i < jobs->size(); ++i)
       entry((*jobs)[i], jsonElement("jobs", i), i, defaults);
     return finish();
@@ -165,13 +172,19 @@ class Reader {
       const std::string line = text.substr(begin, end - begin);
       if (line.find_first_not_of(" \t\r") != std::string::npos) {
         const std::string prefix = "line " + std::to_string(number) + ":";
-        documents.push_back(parseJson(line, source_, prefix, number));
+        documents.push_back(parseJson(line, source_, prefix, number, options_.work));
         lines.emplace_back(documents.size() - 1, number);
       }
       if (end == text.size()) break;
       begin = end + 1;
     }
     const Fields none;
+    std::vector<std::pair<const Json*, std::string>> entries;
+    entries.reserve(lines.size());
+    for (const auto& [document, line] : lines)
+      entries.emplace_back(&documents[document], "line " + std::to_string(line));
+    const Json empty;
+    countImages(entries, empty.end(), empty.end());
     for (std::size_t i = 0; i < lines.size(); ++i)
       entry(documents[lines[i].first], "line " + std::to_string(lines[i].second) + ":", i, none);
     return finish();
@@ -234,6 +247,56 @@ class Reader {
         if (o.value->get_ref<const std::string&>() == name) return e;
     }
     fail(o.path, *o.value, "expected one of: " + names);
+  }
+
+  // ---- Counting before expanding ----------------------------------------------------------
+
+  // The images an entry makes: the product of its sweep's list lengths times its turntable's
+  // views (its own turntable, else the defaults'). Read without checking: a malformed field
+  // counts as 1 here and is reported when the entry is read.
+  static std::uint64_t imagesOf(const Json& entry, const Json* defaultTurntable) {
+    if (!entry.is_object()) return 1;
+    std::uint64_t images = 1;
+    if (const auto sweep = entry.find("sweep"); sweep != entry.end() && sweep->is_object()) {
+      for (const auto& [key, list] : sweep->items()) {
+        if (list.is_array() && !list.empty()) images *= list.size();
+        if (images > kMaxJobs) return images;
+      }
+    }
+    const auto own = entry.find("turntable");
+    const Json* turntable = own != entry.end() ? &*own : defaultTurntable;
+    if (turntable && turntable->is_object()) {
+      const auto views = turntable->find("views");
+      if (views != turntable->end() && views->is_number_unsigned())
+        images *= std::max<std::uint64_t>(
+            1, std::min<std::uint64_t>(views->get<std::uint64_t>(), kMaxJobs + 1));
+    }
+    return images;
+  }
+
+  // The whole file's count, before any entry is expanded: a file that makes more than kMaxJobs
+  // images is refused at the entry that passes the limit, without expanding one.
+  void countImages(const std::vector<std::pair<const Json*, std::string>>& entries,
+                   Json::const_iterator defaults, Json::const_iterator none) {
+    const Json* defaultTurntable = nullptr;
+    if (defaults != none && defaults->is_object()) {
+      const auto it = defaults->find("turntable");
+      if (it != defaults->end()) defaultTurntable = &*it;
+    }
+    std::uint64_t total = 0;
+    for (const auto& [value, name] : entries) {
+      if (options_.work) ++options_.work->entriesCounted;
+      const std::uint64_t images = imagesOf(*value, defaultTurntable);
+      if (images > kMaxJobs || total + images > kMaxJobs)
+        throw InputError(source_, name,
+                         "(" + std::to_string(total) + " images before it, " +
+                             (images > kMaxJobs ? "more than " + std::to_string(kMaxJobs)
+                                                : std::to_string(images)) +
+                             " in it)",
+                         "the file makes more than " + std::to_string(kMaxJobs) +
+                             " images (counted before expanding any)");
+      total += images;
+    }
   }
 
   // ---- Layers and sweeps -------------------------------------------------------------------
@@ -322,6 +385,7 @@ class Reader {
   struct LoadedScene {
     std::shared_ptr<const Scene> scene;
     std::string stem;
+    std::uint64_t meshBytes = 0;  // its distinct meshes (facet/limits.hpp)
   };
 
   const LoadedScene& scene(const Origin& o) {
@@ -346,6 +410,7 @@ class Reader {
     } catch (const InputError& e) {
       fail(o.path, *o.value, "cannot load the scene: " + std::string(e.what()));
     }
+    loaded.meshBytes = sceneMeshMemoryBytes(*loaded.scene);
     return scenes_.emplace(key, std::move(loaded)).first->second;
   }
 
@@ -628,6 +693,7 @@ class Reader {
              formatField ? *formatField->value : *outputField->value,
              ".exr holds float images; use \"format\": \"float\" (or a .png path)");
       job.output = output;
+      checkImageMemory(f, prefix, settings, loaded);
 
       const auto [it, inserted] = outputs_.emplace(realOutput(output).string(), job.index);
       if (!inserted) {
@@ -638,7 +704,25 @@ class Reader {
                  "path)");
       }
       jobs_.push_back(job);
+      if (options_.work) ++options_.work->imagesExpanded;
     }
+  }
+
+  // One image (its pixels and its scene's meshes) within the budget of one image.
+  void checkImageMemory(const Fields& f, const std::string& prefix, const RenderSettings& settings,
+                        const LoadedScene& loaded) {
+    const std::uint64_t image = imageMemoryBytes(settings.width, settings.height, settings.format);
+    if (image + loaded.meshBytes > kImageMemoryBudget) {
+      const Origin* size = find(f, "size");
+      throw InputError(source_, size ? size->path : jsonMember(prefix, "size"),
+                       std::to_string(settings.width) + "x" + std::to_string(settings.height),
+                       "needs about " + mebibytes(image + loaded.meshBytes) + " (" +
+                           mebibytes(image) + " for the " + toString(settings.format) + " image, " +
+                           mebibytes(loaded.meshBytes) +
+                           " for the scene's meshes); one image may use at most " +
+                           mebibytes(kImageMemoryBudget) + " (docs/LIMITS.md)");
+    }
+    largestImage_ = std::max(largestImage_, image);
   }
 
   std::string expandOutput(const Origin& field, const std::string& pattern,
@@ -719,6 +803,19 @@ class Reader {
 
   JobList finish() {
     if (jobs_.empty()) throw InputError(source_, "jobs", "[]", "the file lists no jobs");
+    // Memory: every scene stays loaded for the run, and framesInFlight images are in flight.
+    std::uint64_t scenes = 0;
+    for (const auto& [key, loaded] : scenes_) scenes += loaded.meshBytes;
+    const std::uint64_t frames =
+        largestImage_ * static_cast<std::uint64_t>(std::max(1, options_.framesInFlight));
+    if (scenes + frames > kRunMemoryBudget)
+      throw InputError(source_, "jobs", std::to_string(scenes_.size()) + " scenes",
+                       "the run needs about " + mebibytes(scenes + frames) + " (" +
+                           mebibytes(scenes) + " for the scenes' meshes, " + mebibytes(frames) +
+                           " for " + std::to_string(std::max(1, options_.framesInFlight)) +
+                           " frames in flight of the largest image); one run may use at most " +
+                           mebibytes(kRunMemoryBudget) +
+                           " (docs/LIMITS.md; split the file, or use fewer frames in flight)");
     JobList list;
     list.source = source_;
     list.jobs = std::move(jobs_);
@@ -737,6 +834,7 @@ class Reader {
   std::unordered_map<std::string, std::shared_ptr<const std::vector<Light>>> lights_;
   std::unordered_map<std::string, std::size_t> outputs_;
   std::vector<Job> jobs_;
+  std::uint64_t largestImage_ = 0;  // bytes (facet/limits.hpp)
 };
 
 }  // namespace

@@ -36,6 +36,13 @@ struct JobList {
   std::vector<Job> jobs;
 };
 
+// What reading a job file did, counted for tests and benchmarks (each is linear in the file).
+struct JobFileWork {
+  std::size_t jsonValues = 0;      // values the JSON reader built
+  std::size_t entriesCounted = 0;  // entries whose images were counted before any was expanded
+  std::size_t imagesExpanded = 0;  // images made by expanding entries
+};
+
 struct JobFileOptions {
   // Relative output paths are resolved against this folder (empty: the current folder).
   std::filesystem::path outputDir;
@@ -47,6 +54,10 @@ struct JobFileOptions {
   // links resolved) inside that folder. Each folder here may hold scene files too; absolute
   // paths and ".." are then allowed when they resolve inside one of them.
   std::vector<std::filesystem::path> sceneRoots;
+  // Frames rendering at once: the run's memory budget counts this many images at a time.
+  int framesInFlight = 3;
+  // When set, the work done is added here.
+  JobFileWork* work = nullptr;
 };
 
 // Reads a job file: JSON Lines when the name ends in .jsonl or .ndjson, else JSON.

@@ -1,5 +1,6 @@
-// JSON as Facet reads its own files (scene files, batch job files): comments are allowed; a key
-// given twice in one object and nesting deeper than 64 levels are errors; a syntax error or a
+// JSON as Facet reads its own files (scene files, batch job files), in time linear in the text:
+// comments are allowed; a key given twice in one object and nesting deeper than 64 levels are
+// errors; a syntax error or a
 // number too large for a double names the line and quotes it. Every error is an InputError
 // naming `source`, the field (or "line N") and the value. Also the pieces both readers build
 // their messages from, and the bounded read of the file itself.
@@ -24,6 +25,8 @@ struct StrictJsonOptions {
   std::string topArrayName;
   // The line of `text`'s first line in its file (JSON Lines parse one line at a time).
   std::size_t firstLine = 1;
+  // When set, the number of values built is added here (the work is one step per value).
+  std::size_t* valuesRead = nullptr;
 };
 
 nlohmann::ordered_json parseStrictJson(const std::string& text, const std::string& source,

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include <glm/ext/matrix_transform.hpp>
@@ -23,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "facet/errors.hpp"
+#include "facet/limits.hpp"
 #include "facet/strict_json.hpp"
 #include "gltf/uri_rules.hpp"
 #include "scene/scene_checks.hpp"
@@ -114,6 +116,7 @@ class SceneReader {
       for (std::size_t i = 0; i < v->size(); ++i) {
         scene.objects.push_back(object((*v)[i], jsonElement("objects", i), scene.objects.size()));
       }
+      buildMeshes(scene.objects);
     }
     if (const Json* v = find(root, "models")) {
       requireArray(*v, "models");
@@ -470,25 +473,47 @@ class SceneReader {
       if (!o.twoSided) fail(field, *v, "a back material is used only with \"two_sided\": true");
       o.backMaterial = materialReference(*v, field);
     }
-    o.mesh = mesh(o.shape);
-    return o;
+    return o;  // its mesh is built by buildMeshes, once every object is read
   }
 
   // Objects with equal shapes share one mesh (the renderer uploads a mesh once per address).
-  // The shape was checked, so building it cannot fail on input.
-  std::shared_ptr<const Mesh> mesh(const Shape& s) {
-    for (const auto& [built, builtMesh] : meshes_) {
-      if (sameShape(built, s)) return builtMesh;
-    }
-    meshes_.emplace_back(s, buildMesh(s));
-    return meshes_.back().second;
+  // Every distinct shape's mesh is counted against the memory budget of one image before any
+  // is built. The shapes were checked, so building cannot fail on input.
+  using ShapeKey = std::tuple<int, int, int, float, float, int, float, float, int, int, int>;
+  static ShapeKey keyOf(const Shape& s) {
+    return {static_cast<int>(s.kind),
+            s.segments,
+            s.rings,
+            s.radius,
+            s.size,
+            s.divisions,
+            s.majorRadius,
+            s.minorRadius,
+            s.majorSegments,
+            s.minorSegments,
+            s.level};
   }
-  static bool sameShape(const Shape& a, const Shape& b) {
-    return a.kind == b.kind && a.segments == b.segments && a.rings == b.rings &&
-           a.radius == b.radius && a.size == b.size && a.divisions == b.divisions &&
-           a.majorRadius == b.majorRadius && a.minorRadius == b.minorRadius &&
-           a.majorSegments == b.majorSegments && a.minorSegments == b.minorSegments &&
-           a.level == b.level;
+  void buildMeshes(std::vector<Object>& objects) {
+    std::map<ShapeKey, std::shared_ptr<const Mesh>> meshes;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const auto [it, added] = meshes.emplace(keyOf(objects[i].shape), nullptr);
+      if (!added) continue;
+      const std::uint64_t bytes = shapeMemoryBytes(objects[i].shape);
+      if (meshBytes_ + bytes > kImageMemoryBudget) {
+        throw InputError(source_, jsonMember(jsonElement("objects", i), "shape"),
+                         toString(objects[i].shape.kind),
+                         "its mesh needs about " + mebibytes(bytes) +
+                             ", and the scene's meshes before it " + mebibytes(meshBytes_) +
+                             "; one image may use at most " + mebibytes(kImageMemoryBudget) +
+                             " (docs/LIMITS.md; share a shape, or tessellate less)");
+      }
+      meshBytes_ += bytes;
+    }
+    for (Object& object : objects) {
+      std::shared_ptr<const Mesh>& mesh = meshes[keyOf(object.shape)];
+      if (!mesh) mesh = buildMesh(object.shape);
+      object.mesh = mesh;
+    }
   }
 
   // Which of point / directional / spot a light is: "type", or inferred from the fields given.
@@ -754,6 +779,14 @@ class SceneReader {
       objectMethod = method(*v, jsonMember(prefix, "method"));
 
     GltfModel loaded = loadGltf(path, options);
+    const std::uint64_t modelBytes = sceneMeshMemoryBytes(loaded.scene);
+    if (meshBytes_ + modelBytes > kImageMemoryBudget) {
+      fail(jsonMember(prefix, "file"), *file,
+           "its meshes need about " + mebibytes(modelBytes) + ", and the scene's meshes before " +
+               "it " + mebibytes(meshBytes_) + "; one image may use at most " +
+               mebibytes(kImageMemoryBudget) + " (docs/LIMITS.md)");
+    }
+    meshBytes_ += modelBytes;
 
     std::map<std::string, Material> overrides;
     if (const Json* v = find(value, "override_materials")) {
@@ -827,7 +860,7 @@ class SceneReader {
   std::map<std::string, ModelNode> modelNodes_;
   std::map<std::string, Material> materials_;
   std::map<std::string, std::size_t> objectIndices_;
-  std::vector<std::pair<Shape, std::shared_ptr<const Mesh>>> meshes_;
+  std::uint64_t meshBytes_ = 0;  // of every mesh so far (facet/limits.hpp)
 };
 
 }  // namespace

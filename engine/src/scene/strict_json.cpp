@@ -8,9 +8,8 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <functional>
-#include <set>
 #include <string_view>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -72,52 +71,104 @@ std::string withoutExceptionId(const std::string& what) {
   return what;
 }
 
-// nlohmann keeps the last of two equal keys silently; Facet's files must not (a pasted
-// "diffuse" twice is a mistake). The parser callback sees every key with its nesting.
-class DuplicateKeyCheck {
+// The document, built in one pass by a SAX handler of Facet's own. nlohmann's parser with a
+// callback (what this replaced) looks back over the parent array after each element it keeps
+// (json_sax.hpp in 3.11.2), which made a 1,000,000-job array take minutes; its DOM parser without
+// one searches an ordered object's keys on every insert. Here every value is appended where it
+// belongs, so the work is linear in the size of the text. On the way, a key given twice in one
+// object is an error (nlohmann would keep the last silently; a pasted "diffuse" twice is a
+// mistake), and so is nesting deeper than kMaxDepth.
+class StrictDocument {
  public:
-  DuplicateKeyCheck(const std::string& source, const StrictJsonOptions& options)
-      : source_(source), options_(options) {}
+  StrictDocument(const std::string& source, const StrictJsonOptions& options, Json& root)
+      : source_(source), options_(options), root_(root) {}
 
-  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-    using Event = Json::parse_event_t;
-    switch (event) {
-      case Event::object_start:
-        checkDepth(false);
-        frames_.push_back({false, childPath(false), {}, {}, 0});
-        break;
-      case Event::array_start:
-        checkDepth(true);
-        frames_.push_back({true, childPath(true), {}, {}, 0});
-        break;
-      case Event::key: {
-        Frame& frame = frames_.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second)
-          throw InputError(source_, jsonMember(frame.path, frame.key), "(given twice)",
-                           "duplicate key (each key may appear once per JSON object)");
-        break;
-      }
-      case Event::object_end:
-      case Event::array_end:
-        frames_.pop_back();
-        elementDone();
-        break;
-      case Event::value:
-        elementDone();
-        break;
-    }
+  bool null() { return value(Json(nullptr)); }
+  bool boolean(bool b) { return value(Json(b)); }
+  bool number_integer(Json::number_integer_t n) { return value(Json(n)); }
+  bool number_unsigned(Json::number_unsigned_t n) { return value(Json(n)); }
+  bool number_float(Json::number_float_t n, const Json::string_t&) { return value(Json(n)); }
+  bool string(Json::string_t& text) { return value(Json(std::move(text))); }
+  bool binary(Json::binary_t& bytes) { return value(Json::binary(std::move(bytes))); }
+
+  bool start_object(std::size_t) { return open(false); }
+  bool start_array(std::size_t) { return open(true); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool key(Json::string_t& key) {
+    Frame& frame = frames_.back();
+    if (!frame.keys.insert(key).second)
+      throw InputError(source_, jsonMember(frame.path, key), "(given twice)",
+                       "duplicate key (each key may appear once per JSON object)");
+    frame.key = std::move(key);
     return true;
   }
 
+  // A syntax error, or a number too large for a double: thrown as nlohmann's DOM parser does,
+  // and turned into an InputError naming the line by parseStrictJson.
+  template <class Exception>
+  bool parse_error(std::size_t, const std::string&, const Exception& error) {
+    throw error;
+  }
+
+  std::size_t valuesRead() const { return values_; }
+
  private:
   struct Frame {
+    Json* container;
     bool array;
     std::string path;
-    std::set<std::string> keys;
+    std::unordered_set<std::string> keys;
     std::string key;
     std::size_t index;
   };
+
+  // Files nest a few levels; a hostile file nesting thousands would cost memory and stack.
+  static constexpr std::size_t kMaxDepth = 64;
+
+  bool open(bool array) {
+    if (frames_.size() >= kMaxDepth)
+      throw InputError(source_, childPath(array),
+                       "(nested " + std::to_string(frames_.size()) + " deep)",
+                       "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    std::string path = childPath(array);
+    Json* container = place(array ? Json::array() : Json::object());
+    frames_.push_back({container, array, std::move(path), {}, {}, 0});
+    return true;
+  }
+
+  bool close() {
+    frames_.pop_back();
+    elementDone();
+    return true;
+  }
+
+  bool value(Json&& v) {
+    place(std::move(v));
+    elementDone();
+    return true;
+  }
+
+  // Appends `v` to the open container (or makes it the document) and returns where it is. An
+  // object's member goes at the end of its ordered map without a search (keys are unique).
+  Json* place(Json&& v) {
+    ++values_;
+    if (frames_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Frame& parent = frames_.back();
+    if (parent.array) {
+      auto& elements = parent.container->get_ref<Json::array_t&>();
+      elements.push_back(std::move(v));
+      return &elements.back();
+    }
+    auto& members =
+        static_cast<Json::object_t::Container&>(parent.container->get_ref<Json::object_t&>());
+    members.emplace_back(parent.key, std::move(v));
+    return &members.back().second;
+  }
 
   std::string childPath(bool array) const {
     if (frames_.empty())
@@ -126,21 +177,16 @@ class DuplicateKeyCheck {
     return parent.array ? jsonElement(parent.path, parent.index)
                         : jsonMember(parent.path, parent.key);
   }
+
   void elementDone() {
     if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-  }
-  // Files nest a few levels; a hostile file nesting thousands would cost memory and stack.
-  static constexpr std::size_t kMaxDepth = 64;
-  void checkDepth(bool array) const {
-    if (frames_.size() >= kMaxDepth)
-      throw InputError(source_, childPath(array),
-                       "(nested " + std::to_string(frames_.size()) + " deep)",
-                       "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
   }
 
   const std::string& source_;
   const StrictJsonOptions& options_;
+  Json& root_;
   std::vector<Frame> frames_;
+  std::size_t values_ = 0;
 };
 
 }  // namespace
@@ -151,9 +197,12 @@ Json parseStrictJson(const std::string& text, const std::string& source,
     return "line " + std::to_string(options.firstLine + line - 1);
   };
   try {
-    DuplicateKeyCheck duplicates(source, options);
-    return Json::parse(text, std::ref(duplicates), /*allow_exceptions=*/true,
-                       /*ignore_comments=*/true);
+    Json root;
+    StrictDocument document(source, options, root);
+    Json::sax_parse(text, &document, Json::input_format_t::json, /*strict=*/true,
+                    /*ignore_comments=*/true);
+    if (options.valuesRead) *options.valuesRead += document.valuesRead();
+    return root;
   } catch (const Json::parse_error& e) {
     // A file that is not JSON at all (a job file naming /etc/passwd as its scene) is not quoted:
     // its first line may be anything.
