@@ -57,7 +57,7 @@ fi
 
 # 3. The installed tool; the image module must be the installed one.
 version=$("$prefix/bin/facet" --version)
-[[ "$version" =~ ^facet\ facet\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "facet --version printed '$version'"
+[[ "$version" =~ ^facet\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "facet --version printed '$version'"
 step "$version"
 "$prefix/bin/facet" -q -o "$scratch/default.png"
 LD_DEBUG=files "$prefix/bin/facet" -q -o "$scratch/default.jpg" 2>"$scratch/ld.log"

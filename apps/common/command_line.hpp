@@ -76,7 +76,7 @@ inline std::optional<int> handleVersion(int argc, char** argv, const char* tool)
     if (arg == "--verbose" || arg == "-v") verbose = true;
   }
   if (!version) return std::nullopt;
-  std::printf("facet %s %s\n", tool, kVersion);
+  std::printf("%s %s\n", tool, kVersion);  // e.g. "facet_batch 1.0.0"
   if (!verbose) return 0;
   std::fflush(stdout);
   try {
