@@ -54,13 +54,13 @@ PY
 
 # Median wall seconds of `facet_batch FILE --list` over REPEATS runs (or "> T s").
 time_it() {
-  local program=$1 file=$2 times=() start end
+  local program=$1 file=$2 times=() start end rc
   for ((r = 0; r < repeats; r++)); do
     start=$(date +%s.%N)
-    if ! timeout "$timeout_s" "$program" "$file" --list -o "$work/out" >/dev/null 2>&1; then
-      # Exit 2 is expected for the light scene; a timeout is not.
-      if [[ $? -eq 124 ]]; then echo "> $timeout_s s"; return; fi
-    fi
+    rc=0
+    # Exit 2 is expected for the light scene; a timeout (124) is not.
+    timeout "$timeout_s" "$program" "$file" --list -o "$work/out" >/dev/null 2>&1 || rc=$?
+    if [[ $rc -eq 124 ]]; then echo "> $timeout_s s"; return; fi
     end=$(date +%s.%N)
     times+=("$(echo "$end - $start" | bc)")
   done
