@@ -42,6 +42,8 @@ options:
                          --tolerance (docs/STUDY.md), printed per object
       --tolerance E      for --method auto: the error allowed, p99 in 1/255 (default 4)
   -f, --format FORMAT    rgba8 (default, no gamma) | srgb8 | float (use with .exr)
+      --samples 1|4      samples per pixel: 4 is multisampling, smoother edges (default: the
+                         scene file's "samples", else 1)
   -d, --device SEL       Vulkan device by index or name substring (default: $FACET_DEVICE,
                          else lavapipe); the choice is printed
       --validation       enable the Khronos validation layer; any message fails the run
@@ -68,6 +70,7 @@ struct Options {
   std::optional<facet::ShadingMethod> method;
   bool autoMethod = false;
   std::optional<double> tolerance;
+  std::optional<int> samples;
   facet::OutputFormat format = facet::OutputFormat::Rgba8;
   std::string device;
   bool validation = false;
@@ -104,6 +107,10 @@ Options parse(int argc, char** argv) {
       const double tolerance = parseNumber(arg, text);
       if (!(tolerance > 0.0)) badFlag(arg, text, "expected a positive number (p99 error in 1/255)");
       options.tolerance = tolerance;
+    } else if (arg == "--samples") {
+      const std::string text = value();
+      options.samples = static_cast<int>(parseInteger(arg, text, 1, 4));
+      if (*options.samples != 1 && *options.samples != 4) badFlag(arg, text, "expected 1 or 4");
     } else if (arg == "-f" || arg == "--format") {
       const std::string text = value();
       if (text == "rgba8")
@@ -196,6 +203,7 @@ int run(int argc, char** argv) {
   }
   settings.method = options.method;
   settings.format = options.format;
+  settings.samples = options.samples.value_or(scene.samples);
   if (options.autoMethod) {
     const double tolerance = options.tolerance.value_or(4.0);
     const auto choices =
@@ -214,7 +222,7 @@ int run(int argc, char** argv) {
       stem + (settings.format == facet::OutputFormat::Rgba32F ? ".exr" : ".png"));
   // Memory: the image and the scene's meshes within the budget of one image (docs/LIMITS.md).
   const std::uint64_t imageBytes =
-      facet::imageMemoryBytes(settings.width, settings.height, settings.format);
+      facet::imageMemoryBytes(settings.width, settings.height, settings.format, settings.samples);
   const std::uint64_t meshBytes = facet::sceneMeshMemoryBytes(scene);
   if (imageBytes + meshBytes > facet::kImageMemoryBudget)
     badFlag("--size", std::to_string(settings.width) + "x" + std::to_string(settings.height),

@@ -4,10 +4,13 @@
 
 namespace facet {
 
-std::uint64_t imageMemoryBytes(int width, int height, OutputFormat format) {
+std::uint64_t imageMemoryBytes(int width, int height, OutputFormat format, int samples) {
   const std::uint64_t pixels = static_cast<std::uint64_t>(width < 0 ? 0 : width) *
                                static_cast<std::uint64_t>(height < 0 ? 0 : height);
-  return pixels * (format == OutputFormat::Rgba32F ? 68u : 20u);
+  const bool isFloat = format == OutputFormat::Rgba32F;
+  const std::uint64_t multisampled =
+      samples > 1 ? static_cast<std::uint64_t>(samples) * ((isFloat ? 16u : 4u) + 4u) : 0u;
+  return pixels * ((isFloat ? 68u : 20u) + multisampled);
 }
 
 std::uint64_t meshMemoryBytes(std::uint64_t vertices, std::uint64_t indices) {

@@ -113,6 +113,20 @@ TEST(JobFile, FormatFollowsTheExtension) {
   EXPECT_EQ(list.jobs[2].encoding.pngFilter, PngFilter::None);
 }
 
+TEST(JobFile, SamplesComeFromTheJobElseTheScene) {
+  const JobList list = parse(R"([{"scene": "@default", "output": "a.png"},
+    {"scene": "@default", "output": "{samples}x.png", "samples": 4},
+    {"scene": "@default", "output": "s{samples}.png", "sweep": {"samples": [1, 4]}}])");
+  ASSERT_EQ(list.jobs.size(), 4u);
+  EXPECT_EQ(list.jobs[0].settings.samples, 1);
+  EXPECT_EQ(list.jobs[1].settings.samples, 4);
+  EXPECT_EQ(list.jobs[1].output.filename(), "4x.png");
+  EXPECT_EQ(list.jobs[2].settings.samples, 1);
+  EXPECT_EQ(list.jobs[3].settings.samples, 4);
+  EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "a.png", "samples": 2}])"),
+            "jobs.json: jobs[0].samples = 2: must be 1 or 4");
+}
+
 TEST(JobFile, JsonLinesNameTheLine) {
   const std::string text =
       "{\"scene\": \"@default\", \"output\": \"a.png\"}\n\n{\"scene\": \"@default\", \"output\": "
@@ -125,8 +139,8 @@ TEST(JobFile, JsonLinesNameTheLine) {
 TEST(JobFile, ErrorsNameTheFileTheJobAndTheField) {
   EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "a.png", "methd": "flat"}])"),
             "jobs.json: jobs[0].methd = \"flat\": unknown field (allowed here: scene, output, "
-            "size, method, format, camera, lights, turntable, sweep, png_level, png_filter, "
-            "jpeg_quality)");
+            "size, method, format, samples, camera, lights, turntable, sweep, png_level, "
+            "png_filter, jpeg_quality)");
   EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "a.png", "size": 4, "size": 5}])"),
             "jobs.json: jobs[0].size = (given twice): duplicate key (each key may appear once "
             "per JSON object)");
@@ -154,7 +168,7 @@ TEST(JobFile, ErrorsNameTheFileTheJobAndTheField) {
   EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "{sene}.png"}])"),
             "jobs.json: jobs[0].output = \"{sene}.png\": unknown placeholder {sene} (known: "
             "scene, method, width, height, size, format, view, views, angle, index, entry, n, "
-            "camera, lights, png_level, png_filter, jpeg_quality)");
+            "camera, lights, samples, png_level, png_filter, jpeg_quality)");
   EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "a.png", "sweep": {"method": []}}])"),
             "jobs.json: jobs[0].sweep.method = []: expected a non-empty array of the values to "
             "sweep over");

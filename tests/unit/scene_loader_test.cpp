@@ -61,6 +61,10 @@ TEST(SceneFile, GouraudClampIsReadAndWritten) {
   const Scene vertex = parseScene(R"({"gouraud_clamp": "vertex"})", "a.json");
   EXPECT_EQ(vertex.gouraudClamp, GouraudClamp::Vertex);
   EXPECT_EQ(parseScene(sceneToJson(vertex), "b.json").gouraudClamp, GouraudClamp::Vertex);
+  EXPECT_EQ(parseScene(R"({})", "a.json").samples, 1);
+  const Scene four = parseScene(R"({"samples": 4})", "a.json");
+  EXPECT_EQ(four.samples, 4);
+  EXPECT_EQ(parseScene(sceneToJson(four), "b.json").samples, 4);
 }
 
 struct BadScene {
@@ -92,6 +96,8 @@ const BadScene kBadScenes[] = {
     {R"({"objcts": []})", "objcts", ""},
     {R"({"method": "wireframe"})", "method", "wireframe"},
     {R"({"gouraud_clamp": "pixel"})", "gouraud_clamp", "pixel"},
+    {R"({"samples": 2})", "samples", "2"},
+    {R"({"samples": "four"})", "samples", "four"},
     {R"({"lights": [{"type": "point", "attenuation": [0, 0, 0]}]})", "lights[0].attenuation", "0"},
     {R"({"lights": [{"type": "spot", "spot_cutoff": 120}]})", "lights[0].spot_cutoff", "120"},
     {R"({"lights": [{"type": "spot", "spot_cutoff": 30, "spot_exponent": -1}]})",

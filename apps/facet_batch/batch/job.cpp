@@ -57,10 +57,11 @@ constexpr int kMaxImageSide =
     1 << 16;  // beyond any device; the device's own limit is checked later
 constexpr const char* kDefaultSceneName = "@default";
 
-const Words kJobKeys = {"scene",  "output",    "size",  "method",    "format",     "camera",
-                        "lights", "turntable", "sweep", "png_level", "png_filter", "jpeg_quality"};
-const Words kSweepKeys = {"scene",  "method",    "size",       "format",      "camera",
-                          "lights", "png_level", "png_filter", "jpeg_quality"};
+const Words kJobKeys = {"scene",     "output",     "size",        "method",    "format",
+                        "samples",   "camera",     "lights",      "turntable", "sweep",
+                        "png_level", "png_filter", "jpeg_quality"};
+const Words kSweepKeys = {"scene",  "method", "size",      "format",     "samples",
+                          "camera", "lights", "png_level", "png_filter", "jpeg_quality"};
 const Words kTurntableKeys = {"views", "degrees", "start", "axis"};
 const Words kTopKeys = {"defaults", "jobs"};
 
@@ -606,6 +607,12 @@ class Reader {
       settings.method = keyword<ShadingMethod>(*o, {{"flat", ShadingMethod::Flat},
                                                     {"gouraud", ShadingMethod::Gouraud},
                                                     {"phong", ShadingMethod::Phong}});
+    settings.samples = loaded.scene->samples;
+    if (const Origin* o = find(f, "samples")) {
+      settings.samples = static_cast<int>(integer(*o, 1, 4));
+      if (settings.samples != 1 && settings.samples != 4)
+        fail(o->path, *o->value, "must be 1 or 4");
+    }
     std::optional<OutputFormat> format;
     const Origin* formatField = find(f, "format");
     if (formatField)
@@ -645,6 +652,7 @@ class Reader {
     values["size"] = std::to_string(settings.width) + "x" + std::to_string(settings.height);
     values["views"] = std::int64_t{spin.views};
     values["entry"] = static_cast<std::int64_t>(entryIndex);
+    values["samples"] = std::int64_t{settings.samples};
     values["png_level"] = std::int64_t{encoding.pngCompressionLevel};
     values["png_filter"] = std::string(toString(encoding.pngFilter));
     values["jpeg_quality"] = std::int64_t{encoding.jpegQuality};
@@ -711,7 +719,8 @@ class Reader {
   // One image (its pixels and its scene's meshes) within the budget of one image.
   void checkImageMemory(const Fields& f, const std::string& prefix, const RenderSettings& settings,
                         const LoadedScene& loaded) {
-    const std::uint64_t image = imageMemoryBytes(settings.width, settings.height, settings.format);
+    const std::uint64_t image =
+        imageMemoryBytes(settings.width, settings.height, settings.format, settings.samples);
     if (image + loaded.meshBytes > kImageMemoryBudget) {
       const Origin* size = find(f, "size");
       throw InputError(source_, size ? size->path : jsonMember(prefix, "size"),

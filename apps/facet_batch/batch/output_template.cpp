@@ -8,9 +8,9 @@ namespace facet::batch {
 
 const std::vector<std::string>& templateNames() {
   static const std::vector<std::string> names = {
-      "scene",  "method", "width",     "height",     "size",        "format",
-      "view",   "views",  "angle",     "index",      "entry",       "n",
-      "camera", "lights", "png_level", "png_filter", "jpeg_quality"};
+      "scene",  "method", "width",   "height",    "size",       "format",
+      "view",   "views",  "angle",   "index",     "entry",      "n",
+      "camera", "lights", "samples", "png_level", "png_filter", "jpeg_quality"};
   return names;
 }
 

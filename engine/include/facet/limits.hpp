@@ -20,8 +20,9 @@ inline constexpr std::uint64_t kRunMemoryBudget = 8ull << 30;
 // The estimates: 20 bytes a pixel for 8-bit images (colour and depth attachments, the read-back
 // copy, the host image, the encoder's buffer), 68 for float; 56 bytes a vertex and 8 an index
 // (position and normal on the CPU and in the device's memory, which on lavapipe is the host's,
-// and what normals and culling need while the mesh is built).
-std::uint64_t imageMemoryBytes(int width, int height, OutputFormat format);
+// and what normals and culling need while the mesh is built). With `samples` 4 the multisampled
+// colour and depth attachments add 4 x (4 + 4) bytes a pixel (4 x (16 + 4) for float).
+std::uint64_t imageMemoryBytes(int width, int height, OutputFormat format, int samples = 1);
 std::uint64_t meshMemoryBytes(std::uint64_t vertices, std::uint64_t indices);
 std::uint64_t meshMemoryBytes(const Mesh& mesh);
 // Vertices and indices of a procedural shape's mesh, from its parameters (nothing is built).

@@ -149,6 +149,9 @@ struct Scene {
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
   ShadingMethod method = ShadingMethod::Phong;
   GouraudClamp gouraudClamp = GouraudClamp::Fragment;
+  // Samples per pixel the tools render this scene with unless told otherwise (1 or 4;
+  // RenderSettings::samples).
+  int samples = 1;
 
   // The method an object is drawn with, given an optional global override.
   ShadingMethod methodFor(const Object& object, std::optional<ShadingMethod> override) const {

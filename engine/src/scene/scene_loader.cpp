@@ -68,8 +68,8 @@ const Words kAllShapeParameters = {
     "segments",     "rings",        "radius",         "size",           "divisions",
     "major_radius", "minor_radius", "major_segments", "minor_segments", "level"};
 
-const Words kSceneKeys = {"method", "background", "ambient", "camera",       "materials",
-                          "lights", "objects",    "models",  "gouraud_clamp"};
+const Words kSceneKeys = {"method", "background", "ambient", "camera",        "materials",
+                          "lights", "objects",    "models",  "gouraud_clamp", "samples"};
 const Words kModelKeys = {"name",          "file",     "scene",
                           "translate",     "rotate",   "scale",
                           "matrix",        "material", "override_materials",
@@ -102,6 +102,11 @@ class SceneReader {
     Scene scene;
     if (const Json* v = find(root, "method")) scene.method = method(*v, "method");
     if (const Json* v = find(root, "background")) scene.background = color(*v, "background");
+    if (const Json* v = find(root, "samples")) {
+      const double n = number(*v, "samples");
+      if (n != 1.0 && n != 4.0) fail("samples", *v, "must be 1 or 4");
+      scene.samples = static_cast<int>(n);
+    }
     if (const Json* v = find(root, "gouraud_clamp")) {
       scene.gouraudClamp = keyword<GouraudClamp>(
           *v, "gouraud_clamp",

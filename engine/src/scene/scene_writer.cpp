@@ -119,6 +119,7 @@ Json light(const Light& l) {
 std::string sceneToJson(const Scene& scene) {
   Json out = Json::object();
   out["method"] = toString(scene.method);
+  if (scene.samples != 1) out["samples"] = scene.samples;
   if (scene.gouraudClamp != GouraudClamp::Fragment)
     out["gouraud_clamp"] = toString(scene.gouraudClamp);
   out["background"] = vec4(scene.background);
