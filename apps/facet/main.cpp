@@ -1,9 +1,11 @@
 // facet: the headless renderer. Renders a scene file (or the embedded default scene) to an image.
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -243,16 +245,27 @@ int run(int argc, char** argv) {
   rendererOptions.device = options.device;
   rendererOptions.validation = options.validation;
   rendererOptions.printDevice = !options.quiet;
-  facet::Renderer renderer(rendererOptions);
-  const facet::Image image = renderer.render(scene, settings);
-  if (renderer.validationMessageCount() > 0) {
+  // Counted here rather than by the renderer, so that what the layer reports while the device
+  // and the instance are destroyed (a leak, a misuse at teardown) fails the run too: the image
+  // is written only after the renderer is gone and nothing was reported.
+  auto validationMessages = std::make_shared<std::atomic<unsigned long long>>(0);
+  rendererOptions.onValidationMessage = [validationMessages](const std::string& message) {
+    validationMessages->fetch_add(1);
+    std::fprintf(stderr, "facet: validation: %s\n", message.c_str());
+  };
+  facet::Image image;
+  facet::FrameStats stats;
+  {
+    facet::Renderer renderer(rendererOptions);
+    image = renderer.render(scene, settings);
+    stats = renderer.lastFrameStats();
+  }
+  if (validationMessages->load() > 0) {
     std::fprintf(stderr, "facet: %llu validation message(s); not writing %s\n",
-                 static_cast<unsigned long long>(renderer.validationMessageCount()),
-                 output.string().c_str());
+                 validationMessages->load(), output.string().c_str());
     return kExitRenderError;
   }
   facet::writeImage(output, image);
-  const facet::FrameStats& stats = renderer.lastFrameStats();
   if (!options.quiet) {
     std::fprintf(stderr,
                  "facet: %dx%d, %llu triangles, %d pipeline(s) built in %.1f ms, frame %.1f ms\n",

@@ -1,11 +1,15 @@
 #include "batch/run.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include <unistd.h>
@@ -165,7 +169,15 @@ RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
   rendererOptions.device = options.device;
   rendererOptions.validation = options.validation;
   rendererOptions.framesInFlight = options.framesInFlight;
-  Renderer renderer(rendererOptions);
+  // Counted here, not only by the renderer, so that what the layer reports while the device and
+  // the instance are destroyed at the end of the run fails the run too (below).
+  auto validationMessages = std::make_shared<std::atomic<std::uint64_t>>(0);
+  rendererOptions.onValidationMessage = [validationMessages](const std::string& message) {
+    validationMessages->fetch_add(1);
+    std::fprintf(stderr, "facet_batch: validation: %s\n", message.c_str());
+  };
+  auto ownedRenderer = std::make_unique<Renderer>(rendererOptions);
+  Renderer& renderer = *ownedRenderer;
   result.device = renderer.deviceName();
 
   const int limit = renderer.maxImageDimension();
@@ -275,6 +287,10 @@ RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
     result.firstImageSeconds = writers.firstImageSeconds();
   }
   progress.stop();
+  ownedRenderer.reset();  // teardown: the device and the instance report here too
+  if (validationMessages->load() > 0)
+    throw VulkanError(std::to_string(validationMessages->load()) +
+                      " validation message(s) during the run or its teardown");
   result.interruptedBy = stopSignal.load();
   result.rendered = progress.renderedCount();
   result.failed = progress.failedCount();
