@@ -73,7 +73,7 @@ struct Options {
   bool autoMethod = false;
   std::optional<double> tolerance;
   std::optional<int> samples;
-  facet::OutputFormat format = facet::OutputFormat::Rgba8;
+  std::optional<facet::OutputFormat> format;  // default: sRGB for glTF input, else rgba8
   std::string device;
   bool validation = false;
   bool quiet = false;
@@ -204,7 +204,11 @@ int run(int argc, char** argv) {
     settings.height = 512;
   }
   settings.method = options.method;
-  settings.format = options.format;
+  // glTF models are authored in linear colour: their images are sRGB-encoded for display unless
+  // -f says otherwise. Scene files keep the shading value itself (no gamma), as the lecture does.
+  const bool gltfInput = options.scene && facet::isGltfPath(*options.scene);
+  settings.format = options.format.value_or(gltfInput ? facet::OutputFormat::Rgba8Srgb
+                                                      : facet::OutputFormat::Rgba8);
   settings.samples = options.samples.value_or(scene.samples);
   if (options.autoMethod) {
     const double tolerance = options.tolerance.value_or(4.0);

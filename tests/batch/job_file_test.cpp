@@ -127,6 +127,25 @@ TEST(JobFile, SamplesComeFromTheJobElseTheScene) {
             "jobs.json: jobs[0].samples = 2: must be 1 or 4");
 }
 
+// A glTF model as a job's scene, rendered as `facet model.glb` renders it; its 8-bit images are
+// sRGB-encoded unless the job says otherwise (glTF colours are linear).
+TEST(JobFile, AGltfModelIsASceneAndItsImagesDefaultToSrgb) {
+  const std::filesystem::path cases =
+      std::filesystem::path(FACET_SOURCE_DIR) / "tests/data/gltf/tinygltf-cases";
+  const JobList list = parseJobs(R"([{"scene": "box01.glb", "output": "a.png"},
+    {"scene": "box01.glb", "output": "b.png", "format": "rgba8"},
+    {"scene": "box01.glb", "output": "c.exr"},
+    {"scene": "@default", "output": "d.png"}])",
+                                 "jobs.json", false, cases, JobFileOptions{kOut});
+  ASSERT_EQ(list.jobs.size(), 4u);
+  ASSERT_EQ(list.jobs[0].scene->objects.size(), 1u);
+  EXPECT_EQ(list.jobs[0].scene->lights.size(), 1u);  // the headlight of a file without lights
+  EXPECT_EQ(list.jobs[0].settings.format, OutputFormat::Rgba8Srgb);
+  EXPECT_EQ(list.jobs[1].settings.format, OutputFormat::Rgba8);
+  EXPECT_EQ(list.jobs[2].settings.format, OutputFormat::Rgba32F);
+  EXPECT_EQ(list.jobs[3].settings.format, OutputFormat::Rgba8);  // scene files: no gamma
+}
+
 TEST(JobFile, JsonLinesNameTheLine) {
   const std::string text =
       "{\"scene\": \"@default\", \"output\": \"a.png\"}\n\n{\"scene\": \"@default\", \"output\": "

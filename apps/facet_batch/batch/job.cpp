@@ -19,6 +19,7 @@
 
 #include "batch/output_template.hpp"
 #include "facet/errors.hpp"
+#include "facet/gltf.hpp"
 #include "facet/limits.hpp"
 #include "facet/scene_loader.hpp"
 #include "facet/strict_json.hpp"
@@ -386,6 +387,8 @@ class Reader {
   struct LoadedScene {
     std::shared_ptr<const Scene> scene;
     std::string stem;
+    // A glTF model rendered directly: its colours are linear, so 8-bit outputs default to sRGB.
+    bool gltf = false;
     std::uint64_t meshBytes = 0;  // its distinct meshes (facet/limits.hpp)
   };
 
@@ -405,7 +408,14 @@ class Reader {
         loaded.scene = std::make_shared<const Scene>(defaultScene());
         loaded.stem = "default";
       } else {
-        loaded.scene = std::make_shared<const Scene>(loadSceneFile(file));
+        if (isGltfPath(file)) {
+          // As `facet model.glb` renders it: the file's first camera or one that frames the
+          // model, and a headlight when the file has no lights (docs/GLTF.md).
+          loaded.scene = std::make_shared<const Scene>(loadGltf(file).scene);
+          loaded.gltf = true;
+        } else {
+          loaded.scene = std::make_shared<const Scene>(loadSceneFile(file));
+        }
         loaded.stem = file.stem().string();
       }
     } catch (const InputError& e) {
@@ -672,7 +682,8 @@ class Reader {
       values["n"] = static_cast<std::int64_t>(n);
 
       // {format} may be in the path, and the default pixel format follows the extension.
-      const OutputFormat provisional = format.value_or(OutputFormat::Rgba8);
+      const OutputFormat eightBit = loaded.gltf ? OutputFormat::Rgba8Srgb : OutputFormat::Rgba8;
+      const OutputFormat provisional = format.value_or(eightBit);
       values["format"] = std::string(toString(provisional));
       std::string expanded = expandOutput(*outputField, pattern, values);
       std::filesystem::path output = resolveOutput(*outputField, expanded);
@@ -681,8 +692,8 @@ class Reader {
         fail(outputField->path, *outputField->value,
              "\"" + expanded + "\": unknown image type; end the path in .png, .jpg, .exr or .tif");
       job.fileFormat = *fileFormat;
-      settings.format = format.value_or(*fileFormat == FileFormat::Exr ? OutputFormat::Rgba32F
-                                                                       : OutputFormat::Rgba8);
+      settings.format =
+          format.value_or(*fileFormat == FileFormat::Exr ? OutputFormat::Rgba32F : eightBit);
       if (settings.format != provisional) {
         values["format"] = std::string(toString(settings.format));
         expanded = expandOutput(*outputField, pattern, values);
