@@ -21,6 +21,9 @@ set(batch_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 add_test(NAME batch.KillAndResumeMatchesAnUninterruptedRun
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.py
                  ${batch_tool} ${batch_scenes} ${batch_work}/kill 20)
+add_test(NAME batch.TwoRunsAtOnceRenderEachJobOnce
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_runs_test.py
+                 ${batch_tool} ${batch_scenes} ${batch_work}/concurrent)
 add_test(NAME batch.ShardsRenderEachJobExactlyOnce
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/shard_test.py
                  ${batch_tool} ${batch_scenes} ${batch_work}/shard)

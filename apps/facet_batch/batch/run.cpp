@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -12,6 +14,9 @@
 #include <string>
 #include <thread>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "batch/outputs.hpp"
@@ -121,6 +126,66 @@ class WriterPool {
   std::vector<std::thread> threads_;
 };
 
+// Two runs of the same jobs at once on one machine (the same command started twice, or a
+// scheduler retrying a task that is still running) would render every job twice, and each would
+// remove the other's temporaries as stale. The second run therefore waits for the first here,
+// then finds its outputs complete and skips them. The lock is a file in the temporary folder
+// named by a hash of the jobs' output paths (not in the output folder, where nothing is written
+// before the device has accepted the jobs); flock is released when the process ends, also when
+// it is killed. Runs of different shards lock different sets and never wait for each other.
+class RunLock {
+ public:
+  explicit RunLock(const std::vector<const Job*>& jobs) {
+    std::vector<std::string> outputs;
+    for (const Job* job : jobs) outputs.push_back(job->output.string());
+    std::sort(outputs.begin(), outputs.end());
+    std::uint64_t hash = 1469598103934665603ull;
+    for (const std::string& output : outputs) {
+      for (unsigned char c : output) hash = (hash ^ c) * 1099511628211ull;
+      hash = (hash ^ 0xffu) * 1099511628211ull;
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "facet_batch-%016llx.lock",
+                  static_cast<unsigned long long>(hash));
+    path_ = std::filesystem::temp_directory_path() / name;
+    bool told = false;
+    for (;;) {
+      fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+      if (fd_ < 0) return;  // no lock to be had (a read-only /tmp): run unguarded, as before
+      if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        if (!told) {
+          std::fprintf(stderr,
+                       "facet_batch: another run of the same jobs is in progress; waiting for it "
+                       "(%s)\n",
+                       path_.c_str());
+          told = true;
+        }
+        while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+        }
+      }
+      // The holder before us may have removed the file after we opened it: lock the file that
+      // is at the path now.
+      struct stat opened {};
+      struct stat current {};
+      if (::fstat(fd_, &opened) == 0 && ::stat(path_.c_str(), &current) == 0 &&
+          opened.st_ino == current.st_ino && opened.st_dev == current.st_dev)
+        return;
+      ::close(fd_);
+    }
+  }
+  ~RunLock() {
+    if (fd_ < 0) return;
+    ::unlink(path_.c_str());  // while still held: a waiting run then opens a new file
+    ::close(fd_);
+  }
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
+
 // Which outputs are complete already, checked on `threads` threads (decoding is the cost).
 std::vector<OutputCheck> checkOutputs(const std::vector<const Job*>& jobs, int threads) {
   std::vector<OutputCheck> checks(jobs.size());
@@ -155,6 +220,8 @@ RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
   // device has accepted every job's size.
   std::vector<OutputCheck> checks(jobs.size());
   const bool measuring = options.measure != Measure::Nothing;
+  std::optional<RunLock> lock;
+  if (!measuring) lock.emplace(jobs);
   std::thread scan;
   if (!options.overwrite && !measuring)
     scan = std::thread([&] { checks = checkOutputs(jobs, std::max(options.writers, 1)); });
