@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# Load time against input size for the scene loader and the batch job reader (docs/LIMITS.md,
-# "Time"): generated files of growing size, each read by `facet_batch --list` (no device is
-# created, nothing is rendered), the median wall time of REPEATS runs printed per size. A loader
-# that is linear in its input shows a time per element that stays flat down each column.
+# Load time against input size for the scene loader, the batch job reader and the glTF loader
+# (docs/LIMITS.md, "Time"): generated files of growing size, each read by `facet_batch --list`
+# (no device is created, nothing is rendered; a glTF is loaded through a scene file's "models"),
+# the median wall time of REPEATS runs printed per size. A loader that is linear in its input
+# shows a time per element that stays flat down each column.
 #
 #   scripts/bench_loaders.sh [FACET_BATCH]      (default: build/hardening, else build/release)
 #   SIZES="1000 10000 100000" REPEATS=3 BEFORE=/other/facet_batch scripts/bench_loaders.sh
+#   SIZES= GLTF_SIZES="10000 100000 400000" scripts/bench_loaders.sh     (the glTF table only)
+#
+# SIZES are for the scene and job files, GLTF_SIZES (default 10000 100000 400000) for the glTF
+# files: N empty materials, a chain of N nodes (node i has child i + 1) and N instanced
+# primitives (N / 4 nodes of one mesh of 4 primitives); an empty list skips that table.
 #
 # BEFORE= times another build on the same files in the same rounds (runs past TIMEOUT seconds,
 # default 60, are printed as "> 60 s").
@@ -21,15 +27,17 @@ if [[ -z "$tool" ]]; then
   done
 fi
 [[ -x "$tool" ]] || { echo "no facet_batch found; build first" >&2; exit 1; }
-sizes=${SIZES:-"10000 100000 1000000"}
+sizes=${SIZES-"10000 100000 1000000"}
+gltf_sizes=${GLTF_SIZES-"10000 100000 400000"}
 repeats=${REPEATS:-3}
 timeout_s=${TIMEOUT:-60}
 work=$(mktemp -d "${TMPDIR:-/tmp}/facet-bench-loaders.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
-python3 - "$work" $sizes <<'PY'
-import json, os, sys
-work, sizes = sys.argv[1], [int(n) for n in sys.argv[2:]]
+python3 - "$work" "$sizes" "$gltf_sizes" <<'PY'
+import base64, json, os, struct, sys
+work = sys.argv[1]
+sizes, gltf_sizes = [[int(n) for n in arg.split()] for arg in sys.argv[2:4]]
 for n in sizes:
     folder = os.path.join(work, str(n))
     os.makedirs(folder)
@@ -50,6 +58,31 @@ for n in sizes:
         json.dump({'lights': [{'type': 'point', 'position': [i, 0, 0]} for i in range(n)]}, f)
     with open(os.path.join(folder, 'light-jobs.json'), 'w') as f:
         json.dump({'jobs': [{'scene': 'lights.json', 'output': 'a.png'}]}, f)
+
+# glTF files: one triangle (an embedded buffer) and what grows with n.
+triangle = base64.b64encode(struct.pack('<9f', 0, 0, 0, 1, 0, 0, 0, 1, 0)).decode()
+def gltf(name, folder, nodes, roots, primitives=1, materials=None):
+    document = {
+        'asset': {'version': '2.0'}, 'scenes': [{'nodes': roots}], 'nodes': nodes,
+        'meshes': [{'primitives': [{'attributes': {'POSITION': 0}}] * primitives}],
+        'accessors': [{'bufferView': 0, 'componentType': 5126, 'count': 3, 'type': 'VEC3'}],
+        'bufferViews': [{'buffer': 0, 'byteLength': 36}],
+        'buffers': [{'byteLength': 36,
+                     'uri': 'data:application/octet-stream;base64,' + triangle}]}
+    if materials is not None:
+        document['materials'] = materials
+    with open(os.path.join(folder, name + '.gltf'), 'w') as f:
+        json.dump(document, f, separators=(',', ':'))
+    with open(os.path.join(folder, name + '-scene.json'), 'w') as f:
+        json.dump({'models': [{'name': 'm', 'file': name + '.gltf'}]}, f)
+    with open(os.path.join(folder, name + '-jobs.json'), 'w') as f:
+        json.dump({'jobs': [{'scene': name + '-scene.json', 'output': 'a.png'}]}, f)
+for n in gltf_sizes:
+    folder = os.path.join(work, 'gltf-' + str(n))
+    os.makedirs(folder)
+    gltf('materials', folder, [{'mesh': 0}], [0], materials=[{}] * n)
+    gltf('chain', folder, [{'children': [i + 1]} for i in range(n - 1)] + [{'mesh': 0}], [0])
+    gltf('instanced', folder, [{'mesh': 0}] * (n // 4), list(range(n // 4)), primitives=4)
 PY
 
 # Median wall seconds of `facet_batch FILE --list` over REPEATS runs (or "> T s").
@@ -70,6 +103,7 @@ time_it() {
 programs=("$tool")
 [[ -n "${BEFORE:-}" ]] && programs+=("$BEFORE")
 for program in "${programs[@]}"; do
+  [[ -n "$sizes" ]] || continue
   echo "## $program"
   echo
   echo "| elements | scene, objects | scene, lights (refused) | jobs, JSON array | jobs, JSON Lines |"
@@ -78,6 +112,19 @@ for program in "${programs[@]}"; do
     d=$work/$n
     echo "| $n | $(time_it "$program" "$d/scene-jobs.json") | $(time_it "$program" "$d/light-jobs.json") |" \
          "$(time_it "$program" "$d/jobs.json") | $(time_it "$program" "$d/jobs.jsonl") |"
+  done
+  echo
+done
+for program in "${programs[@]}"; do
+  [[ -n "$gltf_sizes" ]] || continue
+  echo "## $program, glTF"
+  echo
+  echo "| elements | glTF, N materials | glTF, N nodes in a chain | glTF, N instanced primitives |"
+  echo "| ---: | ---: | ---: | ---: |"
+  for n in $gltf_sizes; do
+    d=$work/gltf-$n
+    echo "| $n | $(time_it "$program" "$d/materials-jobs.json") |" \
+         "$(time_it "$program" "$d/chain-jobs.json") | $(time_it "$program" "$d/instanced-jobs.json") |"
   done
   echo
 done

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -31,6 +32,28 @@ struct StrictJsonOptions {
 
 nlohmann::ordered_json parseStrictJson(const std::string& text, const std::string& source,
                                        const StrictJsonOptions& options = {});
+
+// Nesting past the limit of parseJsonDocument: depth() is the level of the container that
+// passed it (the limit + 1).
+class JsonTooDeep : public std::runtime_error {
+ public:
+  JsonTooDeep(std::size_t depth, std::size_t limit);
+  std::size_t depth() const noexcept { return depth_; }
+  std::size_t limit() const noexcept { return limit_; }
+
+ private:
+  std::size_t depth_;
+  std::size_t limit_;
+};
+
+// The reader of parseStrictJson for a format that words its own messages (glTF): the same one
+// pass in time linear in the text, and a key given twice in one object is the same InputError
+// (naming `source` and the key's path, "nodes[3].mesh"). But the text is standard JSON (no
+// comments), nesting deeper than `maxDepth` levels throws JsonTooDeep, and a syntax error or a
+// number too large for a double is thrown as nlohmann's parse_error or out_of_range, for the
+// caller to word. When `valuesRead` is set, the number of values built is added there.
+nlohmann::ordered_json parseJsonDocument(std::string_view text, const std::string& source,
+                                         std::size_t maxDepth, std::size_t* valuesRead = nullptr);
 
 // Field paths in messages: "jobs[3]" + "size" -> "jobs[3].size"; "line 7:" + "size" ->
 // "line 7: size"; "" + "size" -> "size".

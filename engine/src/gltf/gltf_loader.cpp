@@ -22,6 +22,7 @@
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
 #include "gltf/file_guard.hpp"
+#include "gltf/load_work.hpp"
 #include "gltf/precheck.hpp"
 #include "gltf/tinygltf_config.hpp"
 #include "scene/scene_checks.hpp"
@@ -212,8 +213,8 @@ struct VertexKeyHash {
 class Converter {
  public:
   Converter(const tg::Model& model, const std::string& source, const GltfOptions& options,
-            GltfModel& out)
-      : model_(model), source_(source), options_(options), out_(out) {}
+            GltfModel& out, gltf::LoadWork& work)
+      : model_(model), source_(source), options_(options), out_(out), work_(work) {}
 
   void run() {
     out_.nodes.resize(model_.nodes.size());
@@ -332,7 +333,10 @@ class Converter {
     return m;
   }
 
-  // Depth first, without recursion; a node reached twice is an error (glTF's nodes are a tree).
+  // Depth first, without recursion, each node once (a node reached twice is an error: glTF's
+  // nodes are a tree), so the walk is linear in the nodes however deep the tree. On the way the
+  // primitives to draw (each node's mesh's, so instances count) are counted against maxObjects,
+  // before any primitive is converted: the limit is checked before the work it bounds.
   std::vector<int> traverse(const std::vector<int>& rootNodes) {
     std::vector<int> order;
     std::vector<char> seen(model_.nodes.size(), 0);
@@ -350,6 +354,8 @@ class Converter {
              "a node may have one parent and appear once in a scene (glTF's nodes form trees)");
       }
       seen[i] = 1;
+      ++work_.nodesVisited;
+      countPrimitivesToDraw(i);
       const glm::dmat4 world = parent * localTransform(index);
       out_.nodes[i].inScene = true;
       out_.nodes[i].world = world;
@@ -358,6 +364,20 @@ class Converter {
       for (auto it = children.rbegin(); it != children.rend(); ++it) stack.emplace_back(*it, world);
     }
     return order;
+  }
+
+  // A primitive counts even when it will turn out not to be drawn (a MASK below its cut-off):
+  // the count needs no conversion.
+  void countPrimitivesToDraw(std::size_t i) {
+    const tg::Node& node = model_.nodes[i];
+    if (node.mesh < 0 || static_cast<std::size_t>(node.mesh) >= model_.meshes.size()) return;
+    const std::size_t primitives =
+        model_.meshes[static_cast<std::size_t>(node.mesh)].primitives.size();
+    work_.primitivesCounted += primitives;
+    primitivesToDraw_ += primitives;
+    if (primitivesToDraw_ > options_.limits.maxObjects)
+      fail(at(std::string("nodes"), i), node.name.empty() ? at(std::string("nodes"), i) : node.name,
+           "more than " + std::to_string(options_.limits.maxObjects) + " primitives to draw");
   }
 
   // ---- Accessors ------------------------------------------------------------------------------
@@ -472,7 +492,10 @@ class Converter {
     auto& cache = primitives_[static_cast<std::size_t>(meshIndex)];
     const tg::Mesh& mesh = model_.meshes[static_cast<std::size_t>(meshIndex)];
     if (cache.empty()) cache.resize(mesh.primitives.size());
-    if (!cache[p]) cache[p] = convert(meshIndex, p);
+    if (!cache[p]) {
+      ++work_.primitivesConverted;
+      cache[p] = convert(meshIndex, p);
+    }
     return *cache[p];
   }
 
@@ -802,10 +825,8 @@ class Converter {
     const tg::Mesh& mesh = model_.meshes[static_cast<std::size_t>(node.mesh)];
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const ConvertedPrimitive& converted = primitive(node.mesh, p);
+      // At most maxObjects: traverse() counted every primitive before any was converted.
       if (!converted.mesh) continue;
-      if (out_.scene.objects.size() >= options_.limits.maxObjects)
-        fail(at(std::string("nodes"), i), label,
-             "more than " + std::to_string(options_.limits.maxObjects) + " primitives to draw");
       instancedTriangles_ += converted.mesh->triangleCount();
       if (instancedTriangles_ > options_.limits.maxTriangles)
         fail(at(std::string("nodes"), i), label,
@@ -826,6 +847,7 @@ class Converter {
       out_.objectMaterials.push_back(converted.gltfMaterial);
       out_.objectNodes.push_back(nodeIndex);
       out_.scene.objects.push_back(std::move(object));
+      ++work_.objectsMade;
     }
   }
 
@@ -1100,6 +1122,8 @@ class Converter {
   const std::string& source_;
   const GltfOptions& options_;
   GltfModel& out_;
+  gltf::LoadWork& work_;
+  std::size_t primitivesToDraw_ = 0;
   std::string sceneField_ = "scenes";
   std::string sceneValue_ = "(none)";
   std::vector<std::vector<std::unique_ptr<ConvertedPrimitive>>> primitives_;
@@ -1121,6 +1145,14 @@ bool isGltfPath(const std::filesystem::path& path) {
 
 GltfModel parseGltf(const std::uint8_t* bytes, std::size_t size, const std::string& source,
                     const std::filesystem::path& baseDir, const GltfOptions& options) {
+  return gltf::parseGltfCounted(bytes, size, source, baseDir, options, nullptr);
+}
+
+GltfModel gltf::parseGltfCounted(const std::uint8_t* bytes, std::size_t size,
+                                 const std::string& source, const std::filesystem::path& baseDir,
+                                 const GltfOptions& options, LoadWork* work) {
+  LoadWork uncounted;
+  LoadWork& counted = work ? *work : uncounted;
   GltfModel result;
   if (size > options.limits.maxFileBytes) {
     throw InputError(source, "file", std::to_string(size) + " bytes",
@@ -1134,10 +1166,11 @@ GltfModel parseGltf(const std::uint8_t* bytes, std::size_t size, const std::stri
     glb = gltf::checkGlb(bytes, size, source);
     gltf::precheckDocument(reinterpret_cast<const char*>(bytes + glb.jsonOffset), glb.jsonLength,
                            source, options.limits, true, glb.binLength,
-                           guard.allowsParentSegments(), result.warnings);
+                           guard.allowsParentSegments(), result.warnings, &counted.jsonValues);
   } else {
     gltf::precheckDocument(reinterpret_cast<const char*>(bytes), size, source, options.limits,
-                           false, 0, guard.allowsParentSegments(), result.warnings);
+                           false, 0, guard.allowsParentSegments(), result.warnings,
+                           &counted.jsonValues);
   }
 
   tg::TinyGLTF loader;
@@ -1163,7 +1196,7 @@ GltfModel parseGltf(const std::uint8_t* bytes, std::size_t size, const std::stri
   if (!loaded) throw InputError(source, "(document)", "", "glTF: " + trimmed(error));
   if (!warning.empty()) result.warnings.push_back(source + ": " + trimmed(warning));
 
-  Converter(model, source, options, result).run();
+  Converter(model, source, options, result, counted).run();
   return result;
 }
 

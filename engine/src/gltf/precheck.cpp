@@ -3,20 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <functional>
 #include <map>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "facet/errors.hpp"
+#include "facet/strict_json.hpp"
 #include "gltf/uri_rules.hpp"
 
 namespace facet::gltf {
 
 namespace {
 
-using Json = nlohmann::json;
+using Json = nlohmann::ordered_json;
 
 constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr std::uint32_t kChunkJson = 0x4E4F534A;
@@ -417,20 +417,15 @@ GlbLayout checkGlb(const std::uint8_t* bytes, std::size_t size, const std::strin
 
 void precheckDocument(const char* json, std::size_t length, const std::string& source,
                       const GltfLimits& limits, bool binary, std::size_t binLength,
-                      bool allowParentSegments, std::vector<std::string>& warnings) {
+                      bool allowParentSegments, std::vector<std::string>& warnings,
+                      std::size_t* jsonValues) {
   Json root;
   try {
-    const std::size_t maxDepth = limits.maxJsonDepth;
-    auto depthCheck = [&](int depth, Json::parse_event_t event, Json&) {
-      if ((event == Json::parse_event_t::object_start ||
-           event == Json::parse_event_t::array_start) &&
-          static_cast<std::size_t>(depth) >= maxDepth) {
-        throw InputError(source, "(document)", "(nested " + std::to_string(depth + 1) + " deep)",
-                         "JSON nested deeper than " + std::to_string(maxDepth) + " levels");
-      }
-      return true;
-    };
-    root = Json::parse(json, json + length, depthCheck);
+    root =
+        parseJsonDocument(std::string_view(json, length), source, limits.maxJsonDepth, jsonValues);
+  } catch (const JsonTooDeep& e) {
+    throw InputError(source, "(document)", "(nested " + std::to_string(e.depth()) + " deep)",
+                     "JSON nested deeper than " + std::to_string(e.limit()) + " levels");
   } catch (const Json::exception& e) {
     std::string why = e.what();
     if (const auto bracket = why.find("] ");

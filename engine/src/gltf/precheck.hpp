@@ -24,9 +24,12 @@ struct GlbLayout {
 bool looksLikeGlb(const std::uint8_t* bytes, std::size_t size);
 GlbLayout checkGlb(const std::uint8_t* bytes, std::size_t size, const std::string& source);
 
-// Throws InputError for the first problem; appends what Facet will ignore to `warnings`.
+// Throws InputError for the first problem; appends what Facet will ignore to `warnings`. The
+// JSON is read in one pass (parseJsonDocument: linear in its length, a key given twice in one
+// object refused); when `jsonValues` is set, the number of values built is added there.
 void precheckDocument(const char* json, std::size_t length, const std::string& source,
                       const GltfLimits& limits, bool binary, std::size_t binLength,
-                      bool allowParentSegments, std::vector<std::string>& warnings);
+                      bool allowParentSegments, std::vector<std::string>& warnings,
+                      std::size_t* jsonValues = nullptr);
 
 }  // namespace facet::gltf

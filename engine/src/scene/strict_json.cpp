@@ -80,8 +80,14 @@ std::string withoutExceptionId(const std::string& what) {
 // mistake), and so is nesting deeper than kMaxDepth.
 class StrictDocument {
  public:
-  StrictDocument(const std::string& source, const StrictJsonOptions& options, Json& root)
-      : source_(source), options_(options), root_(root) {}
+  // `maxDepth` and `depthToCaller` serve parseJsonDocument: its own limit, thrown as JsonTooDeep.
+  StrictDocument(const std::string& source, const StrictJsonOptions& options, Json& root,
+                 std::size_t maxDepth = kMaxDepth, bool depthToCaller = false)
+      : source_(source),
+        options_(options),
+        root_(root),
+        maxDepth_(maxDepth),
+        depthToCaller_(depthToCaller) {}
 
   bool null() { return value(Json(nullptr)); }
   bool boolean(bool b) { return value(Json(b)); }
@@ -128,7 +134,9 @@ class StrictDocument {
   static constexpr std::size_t kMaxDepth = 64;
 
   bool open(bool array) {
-    if (frames_.size() >= kMaxDepth)
+    if (frames_.size() >= maxDepth_ && depthToCaller_)
+      throw JsonTooDeep(frames_.size() + 1, maxDepth_);
+    if (frames_.size() >= maxDepth_)
       throw InputError(source_, childPath(array),
                        "(nested " + std::to_string(frames_.size()) + " deep)",
                        "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
@@ -185,6 +193,8 @@ class StrictDocument {
   const std::string& source_;
   const StrictJsonOptions& options_;
   Json& root_;
+  std::size_t maxDepth_;
+  bool depthToCaller_;
   std::vector<Frame> frames_;
   std::size_t values_ = 0;
 };
@@ -228,6 +238,23 @@ Json parseStrictJson(const std::string& text, const std::string& source,
     const auto [line, lineText] = lineAt(text, offset);
     throw InputError(source, lineField(line), "\"" + lineText + "\"", "invalid JSON: " + why);
   }
+}
+
+JsonTooDeep::JsonTooDeep(std::size_t depth, std::size_t limit)
+    : std::runtime_error("JSON nested " + std::to_string(depth) + " deep, deeper than " +
+                         std::to_string(limit) + " levels"),
+      depth_(depth),
+      limit_(limit) {}
+
+Json parseJsonDocument(std::string_view text, const std::string& source, std::size_t maxDepth,
+                       std::size_t* valuesRead) {
+  const StrictJsonOptions options;
+  Json root;
+  StrictDocument document(source, options, root, maxDepth, /*depthToCaller=*/true);
+  Json::sax_parse(text.data(), text.data() + text.size(), &document, Json::input_format_t::json,
+                  /*strict=*/true, /*ignore_comments=*/false);
+  if (valuesRead) *valuesRead += document.valuesRead();
+  return root;
 }
 
 std::string jsonMember(const std::string& prefix, std::string_view key) {
