@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <utility>
 
 #include "facet/gltf.hpp"
 #include "facet/scene_loader.hpp"
@@ -135,9 +136,10 @@ struct HierarchyFile {
 
 class Gltf : public GpuTestWithParam<ShadingMethod> {
  protected:
-  void expectLike(const Image& image, const Scene& intended) {
+  void expectLike(const Image& image, const Scene& intended,
+                  OutputFormat format = OutputFormat::Rgba8) {
     const oracle::ReferenceImage expected =
-        oracle::renderReference(intended, image.width, image.height, GetParam());
+        oracle::renderReference(intended, image.width, image.height, GetParam(), format);
     EXPECT_MATCHES_REFERENCE(image, expected);
   }
 };
@@ -162,12 +164,18 @@ TEST_P(Gltf, RendersFromTheCommandLine) {
   const fs::path dir = scratchDir();
   const HierarchyFile file;
   file.write(dir / "model.glb");
-  const fs::path out = dir / "out.png";
-  const std::string command = std::string(FACET_CLI) + " -q --validation -s 96x96 -m " +
-                              toString(GetParam()) + " -o " + out.string() + " " +
-                              (dir / "model.glb").string();
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  expectLike(readImage(out), file.intended());
+  // A model given directly is written sRGB-encoded by default (its colours are linear);
+  // -f rgba8 writes the shading value itself.
+  for (const auto& [flag, format] :
+       {std::pair<std::string, OutputFormat>{"", OutputFormat::Rgba8Srgb},
+        {" -f rgba8", OutputFormat::Rgba8}}) {
+    const fs::path out = dir / "out.png";
+    const std::string command = std::string(FACET_CLI) + " -q --validation -s 96x96 -m " +
+                                toString(GetParam()) + flag + " -o " + out.string() + " " +
+                                (dir / "model.glb").string();
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    expectLike(readImage(out), file.intended(), format);
+  }
 }
 
 TEST_P(Gltf, RendersFromASceneFileWithOverridesAndANodeLight) {
