@@ -11,14 +11,13 @@
 #include <unordered_map>
 #include <vector>
 
-#include <glm/gtc/matrix_inverse.hpp>
-
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
 
 #include "facet/errors.hpp"
 #include "fragment_packing.hpp"
+#include "geometry/normal_matrix.hpp"
 #include "gpu_layout.hpp"
 #include "pipeline_library.hpp"
 #include "renderer_internal.hpp"
@@ -120,16 +119,6 @@ struct DrawItem {
   const GpuMesh* mesh;
   PipelineKey key;
 };
-
-// The inverse transpose of ModelView's 3x3, times cbrt |det| (in double): the same for every
-// uniform scale of the scene, so that the zero-normal test in shade() does not depend on the
-// scene's size (a scale of 1e6 would otherwise shrink every normal below it). The CPU
-// reference (tests/oracle transforms.cpp) and the auto estimate apply the same factor.
-glm::mat3 normalMatrixOf(const glm::mat4& modelView) {
-  const glm::dmat3 m{glm::dmat4(modelView)};
-  const double scale = std::cbrt(std::abs(glm::determinant(m)));
-  return glm::mat3(glm::inverseTranspose(m) * scale);
-}
 
 // True when none of the object's back faces can be seen, so culling them leaves every pixel as
 // it is: the mesh is closed with outward winding, the object is opaque, and the whole bounding
@@ -496,7 +485,9 @@ struct Renderer::Impl {
       const glm::mat4 modelView = view * object.model;
       gpu::ObjectData data{};
       data.modelView = modelView;
-      data.normalMatrix = glm::mat4(normalMatrixOf(modelView));
+      // In double, scaled by cbrt |det| (geometry/normal_matrix.hpp).
+      data.normalMatrix =
+          glm::mat4(glm::mat3(geometry::normalMatrix(glm::dmat3(glm::dmat4(modelView)))));
       data.front = toGpu(object.material);
       data.back = toGpu(object.backMaterial.value_or(object.material));
 

@@ -16,6 +16,7 @@
 
 #include "auto/error_estimate.hpp"
 #include "facet/errors.hpp"
+#include "geometry/normal_matrix.hpp"
 
 namespace facet {
 
@@ -40,8 +41,7 @@ double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
 // lit from the front, in eye space; attenuation and spot cones are ignored (they only lower it).
 double specularPeak(const Scene& scene, const Object& object, const Mesh& mesh) {
   const glm::dmat4 modelView = glm::dmat4(scene.camera.view()) * glm::dmat4(object.model);
-  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(modelView))) *
-                                  std::cbrt(std::abs(glm::determinant(glm::dmat3(modelView))));
+  const glm::dmat3 normalMatrix = geometry::normalMatrix(glm::dmat3(modelView));
   const Material& m = object.material;
   double peak = 0.0;
   for (const Light& light : scene.lights) {

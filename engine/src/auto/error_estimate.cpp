@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "geometry/bezier_eval.hpp"
+#include "geometry/normal_matrix.hpp"
 
 namespace facet::detail {
 
@@ -277,9 +278,7 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
                           std::max(1, static_cast<int>(static_cast<double>(height) * scale)));
   }
   const glm::dmat4 modelView = glm::dmat4(scene.camera.view()) * glm::dmat4(object.model);
-  // As the renderer's: scaled by cbrt |det| so that it does not depend on the scene's size.
-  const glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(modelView)) *
-                                  std::cbrt(std::abs(glm::determinant(glm::dmat3(modelView))));
+  const glm::dmat3 normalMatrix = geometry::normalMatrix(glm::dmat3(modelView));
   const glm::dmat4 projection(
       scene.camera.projectionZeroToOne(static_cast<float>(width) / static_cast<float>(height)));
   const bool perspective = scene.camera.projection == Camera::Projection::Perspective;
