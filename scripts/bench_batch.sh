@@ -17,7 +17,6 @@ dpkg-query -W -f='${Status}' libegl1 2>/dev/null | grep -q "ok installed" ||
 # FACET_BATCH: another build's facet_batch to measure instead of this tree's (not rebuilt).
 [[ -z ${FACET_BATCH:-} ]] && scripts/build.sh release >/dev/null
 
-root=$(pwd)
 work=build/bench/batch
 rm -rf "$work"
 mkdir -p "$work"

@@ -115,8 +115,7 @@ glm::vec3 Controls::pivot() const {
 
 void Controls::rebuildMeshes() {
   // Objects with the same shape share one mesh, as the loader does.
-  using Key = std::tuple<int, int, int, float, float, int, float, float, int, int, int>;
-  std::map<Key, std::shared_ptr<const Mesh>> built;
+  std::map<ShapeKey, std::shared_ptr<const Mesh>> built;
   for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
     const Shape& original = initial_.objects[i].shape;
     Object& object = scene_.objects[i];
@@ -127,17 +126,7 @@ void Controls::rebuildMeshes() {
       continue;
     }
     const Shape s = tessellated(original, tessellation_);
-    const Key key{static_cast<int>(s.kind),
-                  s.segments,
-                  s.rings,
-                  s.radius,
-                  s.size,
-                  s.divisions,
-                  s.majorRadius,
-                  s.minorRadius,
-                  s.majorSegments,
-                  s.minorSegments,
-                  s.level};
+    const ShapeKey key = shapeKey(s);
     auto found = built.find(key);
     if (found == built.end()) found = built.emplace(key, buildMesh(s)).first;
     object.shape = s;

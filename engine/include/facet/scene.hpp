@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -105,6 +106,23 @@ struct Shape {
   // Teapot: quads per patch side
   int level = 8;
 };
+
+// Every parameter of a shape as one ordered value: shapes with equal keys build the same mesh
+// (the loader and the viewer share one mesh between them).
+using ShapeKey = std::tuple<int, int, int, float, float, int, float, float, int, int, int>;
+inline ShapeKey shapeKey(const Shape& s) {
+  return {static_cast<int>(s.kind),
+          s.segments,
+          s.rings,
+          s.radius,
+          s.size,
+          s.divisions,
+          s.majorRadius,
+          s.minorRadius,
+          s.majorSegments,
+          s.minorSegments,
+          s.level};
+}
 
 struct Object {
   std::string name;

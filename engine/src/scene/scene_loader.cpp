@@ -484,24 +484,10 @@ class SceneReader {
   // Objects with equal shapes share one mesh (the renderer uploads a mesh once per address).
   // Every distinct shape's mesh is counted against the memory budget of one image before any
   // is built. The shapes were checked, so building cannot fail on input.
-  using ShapeKey = std::tuple<int, int, int, float, float, int, float, float, int, int, int>;
-  static ShapeKey keyOf(const Shape& s) {
-    return {static_cast<int>(s.kind),
-            s.segments,
-            s.rings,
-            s.radius,
-            s.size,
-            s.divisions,
-            s.majorRadius,
-            s.minorRadius,
-            s.majorSegments,
-            s.minorSegments,
-            s.level};
-  }
   void buildMeshes(std::vector<Object>& objects) {
     std::map<ShapeKey, std::shared_ptr<const Mesh>> meshes;
     for (std::size_t i = 0; i < objects.size(); ++i) {
-      const auto [it, added] = meshes.emplace(keyOf(objects[i].shape), nullptr);
+      const auto [it, added] = meshes.emplace(shapeKey(objects[i].shape), nullptr);
       if (!added) continue;
       const std::uint64_t bytes = shapeMemoryBytes(objects[i].shape);
       if (meshBytes_ + bytes > kImageMemoryBudget) {
@@ -515,7 +501,7 @@ class SceneReader {
       meshBytes_ += bytes;
     }
     for (Object& object : objects) {
-      std::shared_ptr<const Mesh>& mesh = meshes[keyOf(object.shape)];
+      std::shared_ptr<const Mesh>& mesh = meshes[shapeKey(object.shape)];
       if (!mesh) mesh = buildMesh(object.shape);
       object.mesh = mesh;
     }
