@@ -17,6 +17,16 @@ struct Mesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;      // one per position; may be empty before computeVertexNormals
   std::vector<std::uint32_t> indices;  // triangle list, counter-clockwise seen from the front
+  // Surface attributes of glTF meshes; each is empty or holds one entry per position.
+  std::vector<glm::vec2> texcoords0;  // TEXCOORD_0 (glTF's u right, v down the image)
+  std::vector<glm::vec2> texcoords1;  // TEXCOORD_1
+  std::vector<glm::vec4> colors;      // COLOR_0, linear RGBA in [0, 1] (VEC3 gets a = 1)
+  // TANGENT: xyz a unit tangent along +u, w = +-1 the handedness: bitangent = w cross(N, T).
+  std::vector<glm::vec4> tangents;
+
+  bool hasSurfaceAttributes() const {
+    return !texcoords0.empty() || !texcoords1.empty() || !colors.empty() || !tangents.empty();
+  }
 
   std::size_t triangleCount() const { return indices.size() / 3; }
 };
@@ -33,6 +43,16 @@ enum class NormalWeighting {
 // shared by index only; a seam with duplicated positions keeps its crease). Degenerate
 // triangles contribute nothing; a vertex with no non-degenerate face gets a zero normal.
 void computeVertexNormals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::Unweighted);
+
+// Fills mesh.tangents for normal maps by MikkTSpace's rules (docs/GLTF.md, "Tangents"), from
+// the positions, normals, indices and the texture coordinates of set `texCoordSet` (0: texcoords0,
+// 1: texcoords1): per triangle the direction of +u, summed over the triangles around a vertex by
+// corner angle, made orthogonal to the vertex normal; w = +-1 so that w cross(N, T) points to
+// the image's top (-v). A vertex whose triangles disagree on w (mirrored coordinates) is split:
+// its w = -1 corners get a copy of it (every attribute copied), so positions may grow. Where the
+// coordinates give no direction (degenerate), T is a unit vector perpendicular to N. Throws
+// InputError when the normals or the coordinates are not one per position.
+void generateTangents(Mesh& mesh, int texCoordSet = 0);
 
 // True when the mesh, its positions welded by value, is closed and consistently wound with its
 // front faces outward (positive signed volume): every directed edge of a triangle with three

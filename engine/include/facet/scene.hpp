@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "facet/mesh.hpp"
+#include "facet/texture.hpp"
 
 namespace facet {
 
@@ -59,8 +60,13 @@ struct Material {
   glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};  // k_s
   glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};  // k_e
   float shininess = 0.0f;                      // beta >= 0
+  // glTF materials with textures or vertex colours: evaluated per fragment (texture.hpp). Null
+  // for every material of a scene file, which keeps the equation above exactly.
+  std::shared_ptr<const SurfaceMaterial> surface;
 
-  bool translucent() const { return diffuse.a < 1.0f; }
+  bool translucent() const {
+    return diffuse.a < 1.0f || (surface && surface->alphaMode == AlphaMode::Blend);
+  }
   bool hasSpecular() const { return specular.r > 0.0f || specular.g > 0.0f || specular.b > 0.0f; }
 };
 
