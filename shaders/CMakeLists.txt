@@ -6,6 +6,9 @@
 # the pipeline key; the method itself is still chosen by the specialization constants.
 # facet_shaders/variants.h lists them all (one {name, code, size} entry per module).
 set(FACET_PACKED_SLOT_SIZES 4 8 16 30)  # Phong's flat-input arrays (MAX_PACKED_SLOTS = 30)
+# Textured surfaces (surface.glsl) pass 10 more locations (packed data from 12), so their arrays stop at 16 (the
+# limit of 32 locations lavapipe and most GPUs give a stage); bigger layouts read the blocks.
+set(FACET_SURFACE_PACKED_SLOT_SIZES 4 8 16)
 
 set(FACET_SHADER_VARIANTS)  # entries "name|source|defines;..." with defines comma-separated
 list(APPEND FACET_SHADER_VARIANTS "vert_flat|facet.vert|FACET_IO_METHOD=0,FACET_PULL=0")
@@ -16,6 +19,20 @@ foreach(sided 0 1)
        "geom_flat_${sided}|flat.geom|FACET_IO_TWO_SIDED=${sided}"
        "frag_flat_${sided}|facet.frag|FACET_IO_METHOD=0,FACET_IO_TWO_SIDED=${sided}"
        "frag_gouraud_${sided}|facet.frag|FACET_IO_METHOD=1,FACET_IO_TWO_SIDED=${sided}")
+endforeach()
+list(APPEND FACET_SHADER_VARIANTS
+     "vert_flat_surface|facet.vert|FACET_IO_METHOD=0,FACET_PULL=0,FACET_SURFACE=1")
+foreach(sided 0 1)
+  list(APPEND FACET_SHADER_VARIANTS
+       "vert_gouraud_surface_${sided}|facet.vert|FACET_IO_METHOD=1,FACET_PULL=0,FACET_IO_TWO_SIDED=${sided},FACET_SURFACE=1"
+       "geom_flat_surface_${sided}|flat.geom|FACET_IO_TWO_SIDED=${sided},FACET_SURFACE=1"
+       "frag_flat_surface_${sided}|facet.frag|FACET_IO_METHOD=0,FACET_IO_TWO_SIDED=${sided},FACET_SURFACE=1"
+       "frag_gouraud_surface_${sided}|facet.frag|FACET_IO_METHOD=1,FACET_IO_TWO_SIDED=${sided},FACET_SURFACE=1")
+endforeach()
+foreach(slots 0 ${FACET_SURFACE_PACKED_SLOT_SIZES})
+  list(APPEND FACET_SHADER_VARIANTS
+       "vert_phong_surface_${slots}|facet.vert|FACET_IO_METHOD=2,FACET_PULL=0,FACET_PACKED_SLOTS=${slots},FACET_SURFACE=1"
+       "frag_phong_surface_${slots}|facet.frag|FACET_IO_METHOD=2,FACET_PACKED_SLOTS=${slots},FACET_SURFACE=1")
 endforeach()
 foreach(slots 0 ${FACET_PACKED_SLOT_SIZES})
   list(APPEND FACET_SHADER_VARIANTS
@@ -48,6 +65,7 @@ foreach(variant IN LISTS FACET_SHADER_VARIANTS)
     COMMAND "${GLSLANG_VALIDATOR}" -V --target-env vulkan1.2 -S ${stage} ${define_flags}
             --vn "facet_${name}_spv" -o "${header}" "${CMAKE_CURRENT_SOURCE_DIR}/${source}"
     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" "${CMAKE_CURRENT_SOURCE_DIR}/lighting.glsl"
+            "${CMAKE_CURRENT_SOURCE_DIR}/surface.glsl"
     COMMENT "glslang + spirv-val: ${name}"
     VERBATIM)
   list(APPEND FACET_SHADER_HEADERS "${header}")

@@ -7,9 +7,14 @@
 //   FACET_IO_TWO_SIDED  flat and Gouraud: the back colour is an output
 //   FACET_PACKED_SLOTS  Phong: the flat outputs carrying the fragment stage's data (0: none)
 //   FACET_PULL          flat on GPUs: the triangle is pulled from storage buffers (no attributes)
+//   FACET_SURFACE       textured surfaces (surface.glsl): the surface attributes come in at
+//                       locations 2-4 and the surface varyings go out
 // Everything else reads the mesh through vertex attributes (location 0 position, 1 normal).
 
 #include "lighting.glsl"
+#if FACET_SURFACE
+#include "surface.glsl"
+#endif
 
 #if FACET_PULL
 struct Vertex {
@@ -27,6 +32,20 @@ layout(location = 0) in vec4 inPosition;  // w = 1
 layout(location = 1) in vec4 inNormal;    // w = 0
 #endif
 
+#if FACET_SURFACE
+layout(location = 2) in vec4 inTexcoords;  // TEXCOORD_0 xy, TEXCOORD_1 zw
+layout(location = 3) in vec4 inColor;      // COLOR_0 (1 where the mesh has none)
+layout(location = 4) in vec4 inTangent;    // xyz, w the handedness (0 where the mesh has none)
+layout(location = 4) out vec4 uvBaseMr;
+layout(location = 5) out vec4 uvNormalOcclusion;
+layout(location = 6) out vec2 uvEmissive;
+layout(location = 7) out vec4 vertexColor;
+layout(location = 9) flat out vec4 surfaceFactor[3];
+#if FACET_IO_METHOD == 2
+layout(location = 8) out vec4 eyeTangent;
+#endif
+#endif
+
 #if FACET_IO_METHOD == 0 && FACET_PULL
 layout(location = 0) flat out vec4 flatFront;
 #if FACET_IO_TWO_SIDED
@@ -34,6 +53,13 @@ layout(location = 1) flat out vec4 flatBack;
 #endif
 #elif FACET_IO_METHOD == 0
 layout(location = 0) out vec4 eyePosition;  // to flat.geom
+#elif FACET_IO_METHOD == 1 && FACET_SURFACE
+layout(location = 0) out vec4 splitDFront;
+layout(location = 1) out vec3 splitSFront;
+#if FACET_IO_TWO_SIDED
+layout(location = 2) out vec4 splitDBack;
+layout(location = 3) out vec3 splitSBack;
+#endif
 #elif FACET_IO_METHOD == 1
 layout(location = 0) out vec4 colorFront;
 #if FACET_IO_TWO_SIDED
@@ -43,11 +69,21 @@ layout(location = 1) out vec4 colorBack;
 layout(location = 0) out vec3 eyePosition;
 layout(location = 1) out vec3 eyeNormal;
 #if FACET_PACKED_SLOTS > 0
-layout(location = 2) flat out vec4 packedOut[FACET_PACKED_SLOTS];
+layout(location = FACET_PACKED_LOCATION) flat out vec4 packedOut[FACET_PACKED_SLOTS];
 #endif
 #endif
 
 void main() {
+#if FACET_SURFACE
+  uvBaseMr = vec4(surfaceUv(0u, inTexcoords), surfaceUv(1u, inTexcoords));
+  uvNormalOcclusion = vec4(surfaceUv(2u, inTexcoords), surfaceUv(3u, inTexcoords));
+  uvEmissive = surfaceUv(4u, inTexcoords);
+  vertexColor = inColor;
+  for (uint k = 0u; k < 3u; ++k) surfaceFactor[k] = object.surface[k];
+#if FACET_IO_METHOD == 2
+  eyeTangent = vec4(mat3(object.modelView) * inTangent.xyz, inTangent.w);
+#endif
+#endif
 #if FACET_IO_METHOD == 0 && FACET_PULL
   uint corner = uint(gl_VertexIndex);
   uint first = corner - corner % 3u;
@@ -73,7 +109,12 @@ void main() {
 #else
   vec3 p = (object.modelView * inPosition).xyz;
   vec3 n = mat3(object.normalMatrix) * inNormal.xyz;
-#if FACET_IO_METHOD == 1
+#if FACET_IO_METHOD == 1 && FACET_SURFACE
+  shadeSplit(p, n, false, splitDFront, splitSFront);
+#if FACET_IO_TWO_SIDED
+  shadeSplit(p, -n, true, splitDBack, splitSBack);
+#endif
+#elif FACET_IO_METHOD == 1
   colorFront = gouraudVertexColor(p, n, false);
 #if FACET_IO_TWO_SIDED
   colorBack = gouraudVertexColor(p, -n, true);

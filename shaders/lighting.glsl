@@ -44,11 +44,14 @@ layout(constant_id = 7) const uint LIGHT_GLTF_FALLOFF = 0u;
 // Gouraud only: clamp each vertex colour before interpolation (GouraudClamp::Vertex, the old
 // fixed-function rule) instead of interpolating the unclamped colour (the lecture's way).
 layout(constant_id = 8) const bool GOURAUD_CLAMP_VERTEX = false;
+// Textured surfaces (surface.glsl, modules built with FACET_SURFACE): which of the material's
+// textures are sampled, and its alpha mode. 0 for every lecture material.
+layout(constant_id = 9) const uint SURFACE_FEATURES = 0u;
 
 const uint MAX_LIGHTS = 16u;
 // The packed per-object array the CPU fills for the Phong fragment stage (gpu_layout.hpp).
 const uint MAX_PACKED_SLOTS = 30u;
-const float ZERO_LENGTH2 = 1e-12;  // |N|^2 and |L + V|^2 below this are treated as zero
+const float ZERO_LENGTH2 = 1e-12;   // |N|^2 and |L + V|^2 below this are treated as zero
 const float LIGHT_AT_POINT = 1e-6;  // a point light closer than this gives its ambient term only
 const float MIN_DENOMINATOR = 1e-30;
 // The unclamped colour Gouraud interpolates is bounded to this, so that an extreme but valid
@@ -58,6 +61,16 @@ const float MAX_UNCLAMPED = 65504.0;
 
 #ifndef FACET_PACKED_SLOTS
 #define FACET_PACKED_SLOTS 0
+#endif
+#ifndef FACET_SURFACE
+#define FACET_SURFACE 0
+#endif
+// The first location of the packed flat inputs: after the surface's varyings in surface
+// modules (surface.glsl lists them).
+#if FACET_SURFACE
+#define FACET_PACKED_LOCATION 12
+#else
+#define FACET_PACKED_LOCATION 2
 #endif
 
 struct MaterialData {
@@ -69,7 +82,7 @@ struct MaterialData {
 };
 
 struct LightData {
-  vec4 position;     // eye space; w = 0 directional
+  vec4 position;  // eye space; w = 0 directional
   vec4 ambient;
   vec4 diffuse;
   vec4 specular;
@@ -78,9 +91,15 @@ struct LightData {
   vec4 spotParams;   // x: exponent; glTF falloff: y cos(inner angle), z range (0: none)
 };
 
-uint lightKind(uint i) { return (LIGHT_KINDS >> (2u * i)) & 3u; }
-bool lightAttenuated(uint i) { return ((LIGHT_ATTENUATED >> i) & 1u) != 0u; }
-bool lightGltfFalloff(uint i) { return ((LIGHT_GLTF_FALLOFF >> i) & 1u) != 0u; }
+uint lightKind(uint i) {
+  return (LIGHT_KINDS >> (2u * i)) & 3u;
+}
+bool lightAttenuated(uint i) {
+  return ((LIGHT_ATTENUATED >> i) & 1u) != 0u;
+}
+bool lightGltfFalloff(uint i) {
+  return ((LIGHT_GLTF_FALLOFF >> i) & 1u) != 0u;
+}
 // A plain light has att = spot = 1 everywhere, so its ambient term is a constant of the draw.
 bool lightPlain(uint i) {
   return lightKind(i) != LIGHT_SPOT && !lightAttenuated(i) && !lightGltfFalloff(i);
@@ -91,34 +110,43 @@ bool lightPlain(uint i) {
 // back's when two-sided. Then per light: its position (w: cos cutoff); for a spot its direction
 // (w: exponent, or cos(inner) with glTF falloff); for attenuation or glTF falloff (a, b, c,
 // range); then per side: k_d I_d (w: shininess), k_s I_s when SPECULAR, k_a I_a unless plain.
-uint sideCount() { return TWO_SIDED ? 2u : 1u; }
+uint sideCount() {
+  return TWO_SIDED ? 2u : 1u;
+}
 uint lightGeometrySlots(uint i) {
   return 1u + (lightKind(i) == LIGHT_SPOT ? 1u : 0u) +
          ((lightAttenuated(i) || lightGltfFalloff(i)) ? 1u : 0u);
 }
-uint lightMaterialSlots(uint i) { return 1u + (SPECULAR ? 1u : 0u) + (lightPlain(i) ? 0u : 1u); }
+uint lightMaterialSlots(uint i) {
+  return 1u + (SPECULAR ? 1u : 0u) + (lightPlain(i) ? 0u : 1u);
+}
 uint lightBase(uint i) {
   uint base = sideCount();
   for (uint j = 0u; j < i; ++j) base += lightGeometrySlots(j) + sideCount() * lightMaterialSlots(j);
   return base;
 }
-uint packedSlotCount() { return lightBase(LIGHT_COUNT); }
+uint packedSlotCount() {
+  return lightBase(LIGHT_COUNT);
+}
 uint materialSlot(uint i, uint side) {
   return lightBase(i) + lightGeometrySlots(i) + side * lightMaterialSlots(i);
 }
 
 #if FACET_PACKED_SLOTS > 0 && defined(FACET_FRAGMENT_STAGE)
 // ---- Fragment stage, packed: every value comes from a flat input. ----
-layout(location = 2) flat in vec4 packedIn[FACET_PACKED_SLOTS];
+layout(location = FACET_PACKED_LOCATION) flat in vec4 packedIn[FACET_PACKED_SLOTS];
 
-vec4 packedSlot(uint s) { return packedIn[s]; }
+vec4 packedSlot(uint s) {
+  return packedIn[s];
+}
 #else
 // ---- Uniform blocks: vertex and geometry stages, and the fragment stage's fallback. ----
 layout(std140, set = 0, binding = 0) uniform FrameData {
   mat4 projection;
   vec4 globalAmbient;
   LightData lights[MAX_LIGHTS];
-} frame;
+}
+frame;
 
 struct ObjectData {
   mat4 modelView;
@@ -126,6 +154,13 @@ struct ObjectData {
   MaterialData front;
   MaterialData back;
   vec4 packed[MAX_PACKED_SLOTS];  // the Phong fragment stage's data (layout above)
+  // Textured surfaces (surface.glsl): 0 baseColorFactor; 1 emissive rgb, alphaCutoff;
+  // 2 metallic, roughness, normal scale, occlusion strength.
+  vec4 surface[3];
+  // Per texture k (base colour, metallic-roughness, normal, occlusion, emissive): rows 2k and
+  // 2k + 1 of its KHR_texture_transform, (a, b, c) with u' = a u + b v + c; row 2k's w is the
+  // TEXCOORD set it reads (0 or 1).
+  vec4 uvTransform[10];
 };
 
 // The drawn object: a dynamic uniform buffer, one aligned slot per object, selected by the
@@ -134,22 +169,48 @@ layout(std140, set = 0, binding = 1) uniform ObjectBlock {
   ObjectData object;
 };
 
-vec4 packedSlot(uint s) { return object.packed[s]; }
+vec4 packedSlot(uint s) {
+  return object.packed[s];
+}
 #endif
 
 #if FACET_PACKED_SLOTS > 0 && defined(FACET_FRAGMENT_STAGE)
-vec3 constantTerm(bool back) { return packedSlot(back ? 1u : 0u).rgb; }
-float materialAlpha(bool back) { return packedSlot(back ? 1u : 0u).a; }
-vec3 lightPosition(uint i) { return packedSlot(lightBase(i)).xyz; }
-float lightCosCutoff(uint i) { return packedSlot(lightBase(i)).w; }
-vec3 lightSpotDirection(uint i) { return packedSlot(lightBase(i) + 1u).xyz; }
-float lightSpotExponent(uint i) { return packedSlot(lightBase(i) + 1u).w; }
-float lightCosInner(uint i) { return packedSlot(lightBase(i) + 1u).w; }
-uint falloffSlot(uint i) { return lightBase(i) + (lightKind(i) == LIGHT_SPOT ? 2u : 1u); }
-vec3 lightAttenuation(uint i) { return packedSlot(falloffSlot(i)).xyz; }
-float lightRange(uint i) { return packedSlot(falloffSlot(i)).w; }
-float shininess(uint i, bool back) { return packedSlot(materialSlot(i, back ? 1u : 0u)).w; }
-vec3 diffuseProduct(uint i, bool back) { return packedSlot(materialSlot(i, back ? 1u : 0u)).rgb; }
+vec3 constantTerm(bool back) {
+  return packedSlot(back ? 1u : 0u).rgb;
+}
+float materialAlpha(bool back) {
+  return packedSlot(back ? 1u : 0u).a;
+}
+vec3 lightPosition(uint i) {
+  return packedSlot(lightBase(i)).xyz;
+}
+float lightCosCutoff(uint i) {
+  return packedSlot(lightBase(i)).w;
+}
+vec3 lightSpotDirection(uint i) {
+  return packedSlot(lightBase(i) + 1u).xyz;
+}
+float lightSpotExponent(uint i) {
+  return packedSlot(lightBase(i) + 1u).w;
+}
+float lightCosInner(uint i) {
+  return packedSlot(lightBase(i) + 1u).w;
+}
+uint falloffSlot(uint i) {
+  return lightBase(i) + (lightKind(i) == LIGHT_SPOT ? 2u : 1u);
+}
+vec3 lightAttenuation(uint i) {
+  return packedSlot(falloffSlot(i)).xyz;
+}
+float lightRange(uint i) {
+  return packedSlot(falloffSlot(i)).w;
+}
+float shininess(uint i, bool back) {
+  return packedSlot(materialSlot(i, back ? 1u : 0u)).w;
+}
+vec3 diffuseProduct(uint i, bool back) {
+  return packedSlot(materialSlot(i, back ? 1u : 0u)).rgb;
+}
 vec3 specularProduct(uint i, bool back) {
   return packedSlot(materialSlot(i, back ? 1u : 0u) + 1u).rgb;
 }
@@ -158,10 +219,18 @@ vec3 ambientProduct(uint i, bool back) {
 }
 #else
 // Field by field: a whole block struct chosen by ?: makes glslang emit a mistyped copy.
-vec4 materialAmbient(bool back) { return back ? object.back.ambient : object.front.ambient; }
-vec4 materialDiffuse(bool back) { return back ? object.back.diffuse : object.front.diffuse; }
-vec4 materialSpecular(bool back) { return back ? object.back.specular : object.front.specular; }
-vec4 materialEmission(bool back) { return back ? object.back.emission : object.front.emission; }
+vec4 materialAmbient(bool back) {
+  return back ? object.back.ambient : object.front.ambient;
+}
+vec4 materialDiffuse(bool back) {
+  return back ? object.back.diffuse : object.front.diffuse;
+}
+vec4 materialSpecular(bool back) {
+  return back ? object.back.specular : object.front.specular;
+}
+vec4 materialEmission(bool back) {
+  return back ? object.back.emission : object.front.emission;
+}
 // The same sums as the CPU's packing, in the same order, so both paths give the same colour.
 vec3 constantTerm(bool back) {
   vec3 ka = materialAmbient(back).rgb;
@@ -170,15 +239,33 @@ vec3 constantTerm(bool back) {
     if (lightPlain(i)) c += ka * frame.lights[i].ambient.rgb;
   return c;
 }
-float materialAlpha(bool back) { return materialDiffuse(back).a; }
-vec3 lightPosition(uint i) { return frame.lights[i].position.xyz; }
-float lightCosCutoff(uint i) { return frame.lights[i].spot.w; }
-vec3 lightSpotDirection(uint i) { return frame.lights[i].spot.xyz; }
-float lightSpotExponent(uint i) { return frame.lights[i].spotParams.x; }
-float lightCosInner(uint i) { return frame.lights[i].spotParams.y; }
-vec3 lightAttenuation(uint i) { return frame.lights[i].attenuation.xyz; }
-float lightRange(uint i) { return frame.lights[i].spotParams.z; }
-float shininess(uint i, bool back) { return back ? object.back.params.x : object.front.params.x; }
+float materialAlpha(bool back) {
+  return materialDiffuse(back).a;
+}
+vec3 lightPosition(uint i) {
+  return frame.lights[i].position.xyz;
+}
+float lightCosCutoff(uint i) {
+  return frame.lights[i].spot.w;
+}
+vec3 lightSpotDirection(uint i) {
+  return frame.lights[i].spot.xyz;
+}
+float lightSpotExponent(uint i) {
+  return frame.lights[i].spotParams.x;
+}
+float lightCosInner(uint i) {
+  return frame.lights[i].spotParams.y;
+}
+vec3 lightAttenuation(uint i) {
+  return frame.lights[i].attenuation.xyz;
+}
+float lightRange(uint i) {
+  return frame.lights[i].spotParams.z;
+}
+float shininess(uint i, bool back) {
+  return back ? object.back.params.x : object.front.params.x;
+}
 vec3 diffuseProduct(uint i, bool back) {
   return materialDiffuse(back).rgb * frame.lights[i].diffuse.rgb;
 }

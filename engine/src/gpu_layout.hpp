@@ -46,8 +46,35 @@ struct ObjectData {  // std140 dynamic uniform buffer, one aligned slot per obje
   MaterialData front;
   MaterialData back;
   glm::vec4 packed[kMaxPackedSlots];  // filled for Phong draws whose layout fits
+  // Textured surfaces (shaders/surface.glsl): 0 baseColorFactor; 1 emissive rgb, alphaCutoff;
+  // 2 metallic, roughness, normal scale, occlusion strength.
+  glm::vec4 surface[3];
+  // Per texture k: rows 2k, 2k + 1 of its transform; row 2k's w is its TEXCOORD set.
+  glm::vec4 uvTransform[10];
 };
-static_assert(sizeof(ObjectData) == 128 + 160 + 16 * kMaxPackedSlots);
+static_assert(sizeof(ObjectData) == 128 + 160 + 16 * kMaxPackedSlots + 16 * 13);
+
+// The surface interface's packed arrays stop here (shaders/CMakeLists.txt).
+constexpr std::uint32_t kMaxSurfacePackedSlots = 16;
+
+// SURFACE_FEATURES (specialization constant 9), as surface.glsl defines its bits.
+constexpr std::uint32_t kSurfaceBaseColor = 1u;
+constexpr std::uint32_t kSurfaceMetallicRoughness = 2u;
+constexpr std::uint32_t kSurfaceNormal = 4u;
+constexpr std::uint32_t kSurfaceOcclusion = 8u;
+constexpr std::uint32_t kSurfaceEmissive = 16u;
+constexpr std::uint32_t kSurfaceMask = 32u;
+constexpr std::uint32_t kSurfaceBlend = 64u;
+// Not read by the shaders: marks a surface draw (the surface modules) whatever its textures.
+constexpr std::uint32_t kSurfaceDraw = 1u << 31;
+
+// The second vertex stream of surface draws (locations 2-4 of facet.vert).
+struct SurfaceVertex {
+  glm::vec4 texcoords;  // TEXCOORD_0 xy, TEXCOORD_1 zw
+  glm::vec4 color;      // COLOR_0, 1 where absent
+  glm::vec4 tangent;    // xyz, w handedness; 0 where absent
+};
+static_assert(sizeof(SurfaceVertex) == 48);
 
 struct Vertex {
   glm::vec4 position;

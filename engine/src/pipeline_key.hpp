@@ -28,12 +28,15 @@ struct PipelineKey {
   std::uint32_t packedSlots = 0;
   std::uint32_t gouraudClampVertex = 0;  // spec constant 8: GouraudClamp::Vertex (Gouraud only)
   std::uint32_t samples = 1;             // VkSampleCountFlagBits of the colour and depth targets
+  // spec constant 9: SURFACE_FEATURES (gpu_layout.hpp), with kSurfaceDraw picking the surface
+  // modules; 0 for lecture materials.
+  std::uint32_t surface = 0;
 
   bool operator==(const PipelineKey& other) const {
     return std::memcmp(this, &other, sizeof(PipelineKey)) == 0;
   }
 };
-static_assert(sizeof(PipelineKey) == 14 * sizeof(std::uint32_t), "PipelineKey must not pad");
+static_assert(sizeof(PipelineKey) == 15 * sizeof(std::uint32_t), "PipelineKey must not pad");
 
 struct PipelineKeyHash {
   std::size_t operator()(const PipelineKey& key) const noexcept {

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstddef>
 #include <stdexcept>
+#include <vector>
 
 #include "gpu_layout.hpp"
 #include "vk/check.hpp"
@@ -48,7 +49,14 @@ PipelineLibrary::PipelineLibrary(const vk::Context& context, bool geometryStage)
       device, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
                {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}});
 
-  const std::array<VkDescriptorSetLayout, 2> sets = {frameSetLayout_.get(), meshSetLayout_.get()};
+  std::vector<VkDescriptorSetLayoutBinding> textures;
+  for (std::uint32_t b = 0; b < 5; ++b)
+    textures.push_back(
+        {b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+  surfaceSetLayout_ = makeSetLayout(device, textures);
+
+  const std::array<VkDescriptorSetLayout, 3> sets = {frameSetLayout_.get(), meshSetLayout_.get(),
+                                                     surfaceSetLayout_.get()};
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layoutInfo.setLayoutCount = static_cast<std::uint32_t>(sets.size());
   layoutInfo.pSetLayouts = sets.data();
@@ -80,12 +88,18 @@ VkShaderModule PipelineLibrary::module(const std::string& name) {
 }
 
 vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
-  // Specialization constants 0..8, in the order of shaders/lighting.glsl.
-  const std::array<std::uint32_t, 9> constants = {
-      key.method,          key.lightCount,       key.lightKinds,
-      key.twoSided,        key.specular,         key.flatInGeometryStage,
-      key.lightAttenuated, key.lightGltfFalloff, key.gouraudClampVertex};
-  std::array<VkSpecializationMapEntry, 9> entries{};
+  // Specialization constants 0..9, in the order of shaders/lighting.glsl.
+  const std::array<std::uint32_t, 10> constants = {key.method,
+                                                   key.lightCount,
+                                                   key.lightKinds,
+                                                   key.twoSided,
+                                                   key.specular,
+                                                   key.flatInGeometryStage,
+                                                   key.lightAttenuated,
+                                                   key.lightGltfFalloff,
+                                                   key.gouraudClampVertex,
+                                                   key.surface & ~gpu::kSurfaceDraw};
+  std::array<VkSpecializationMapEntry, 10> entries{};
   for (std::uint32_t i = 0; i < entries.size(); ++i)
     entries[i] = {i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)};
   VkSpecializationInfo specialization{};
@@ -96,22 +110,43 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
 
   // The modules of this key's interface (shaders/CMakeLists.txt names them).
   const std::string sided = key.twoSided ? "1" : "0";
+  const bool surface = key.surface != 0;
   const bool pull = key.method == 0 && !key.flatInGeometryStage;
   std::string vertexName;
   std::string fragmentName;
-  switch (key.method) {
-    case 0:
-      vertexName = pull ? "vert_flat_pull_" + sided : "vert_flat";
-      fragmentName = "frag_flat_" + sided;
-      break;
-    case 1:
-      vertexName = "vert_gouraud_" + sided;
-      fragmentName = "frag_gouraud_" + sided;
-      break;
-    default:
-      vertexName = "vert_phong_" + std::to_string(key.packedSlots);
-      fragmentName = "frag_phong_" + std::to_string(key.packedSlots);
-      break;
+  std::string geometryName = "geom_flat_" + sided;
+  if (surface) {
+    // The surface modules (flat always through flat.geom: the renderer sees to it).
+    switch (key.method) {
+      case 0:
+        vertexName = "vert_flat_surface";
+        fragmentName = "frag_flat_surface_" + sided;
+        geometryName = "geom_flat_surface_" + sided;
+        break;
+      case 1:
+        vertexName = "vert_gouraud_surface_" + sided;
+        fragmentName = "frag_gouraud_surface_" + sided;
+        break;
+      default:
+        vertexName = "vert_phong_surface_" + std::to_string(key.packedSlots);
+        fragmentName = "frag_phong_surface_" + std::to_string(key.packedSlots);
+        break;
+    }
+  } else {
+    switch (key.method) {
+      case 0:
+        vertexName = pull ? "vert_flat_pull_" + sided : "vert_flat";
+        fragmentName = "frag_flat_" + sided;
+        break;
+      case 1:
+        vertexName = "vert_gouraud_" + sided;
+        fragmentName = "frag_gouraud_" + sided;
+        break;
+      default:
+        vertexName = "vert_phong_" + std::to_string(key.packedSlots);
+        fragmentName = "frag_phong_" + std::to_string(key.packedSlots);
+        break;
+    }
   }
   std::array<VkPipelineShaderStageCreateInfo, 3> stages{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -125,23 +160,29 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
   if (key.flatInGeometryStage) {
     stages[2] = stages[0];
     stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
-    stages[2].module = module("geom_flat_" + sided);
+    stages[2].module = module(geometryName);
   }
 
   // Vertices come through attributes (gpu::Vertex), except where flat pulls its triangle from
   // storage buffers: attributes let lavapipe fetch only the vertices the indices name.
-  const VkVertexInputBindingDescription binding{0, sizeof(gpu::Vertex),
-                                                VK_VERTEX_INPUT_RATE_VERTEX};
-  const std::array<VkVertexInputAttributeDescription, 2> attributes = {{
+  // Surface draws add a second stream (gpu::SurfaceVertex) at locations 2-4.
+  const std::array<VkVertexInputBindingDescription, 2> bindings = {{
+      {0, sizeof(gpu::Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
+      {1, sizeof(gpu::SurfaceVertex), VK_VERTEX_INPUT_RATE_VERTEX},
+  }};
+  const std::array<VkVertexInputAttributeDescription, 5> attributes = {{
       {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, position)},
       {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, normal)},
+      {2, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::SurfaceVertex, texcoords)},
+      {3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::SurfaceVertex, color)},
+      {4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::SurfaceVertex, tangent)},
   }};
   VkPipelineVertexInputStateCreateInfo vertexInput{
       VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  if (!pull) {
-    vertexInput.vertexBindingDescriptionCount = 1;
-    vertexInput.pVertexBindingDescriptions = &binding;
-    vertexInput.vertexAttributeDescriptionCount = static_cast<std::uint32_t>(attributes.size());
+  if (!pull || surface) {
+    vertexInput.vertexBindingDescriptionCount = surface ? 2u : 1u;
+    vertexInput.pVertexBindingDescriptions = bindings.data();
+    vertexInput.vertexAttributeDescriptionCount = surface ? 5u : 2u;
     vertexInput.pVertexAttributeDescriptions = attributes.data();
   }
   VkPipelineInputAssemblyStateCreateInfo assembly{

@@ -22,6 +22,7 @@ class PipelineLibrary {
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
   VkDescriptorSetLayout meshSetLayout() const { return meshSetLayout_.get(); }
+  VkDescriptorSetLayout surfaceSetLayout() const { return surfaceSetLayout_.get(); }
   int size() const { return static_cast<int>(pipelines_.size()); }
   // The stages that see the frame, object and push-constant data.
   VkShaderStageFlags sharedStages() const { return sharedStages_; }
@@ -36,6 +37,8 @@ class PipelineLibrary {
   std::unordered_map<std::string, vk::ShaderModule> modules_;
   vk::DescriptorSetLayout frameSetLayout_;  // set 0: frame uniforms, object storage buffer
   vk::DescriptorSetLayout meshSetLayout_;   // set 1: vertex and index storage buffers
+  // set 2: the five textures of a surface material (shaders/surface.glsl), fragment stage
+  vk::DescriptorSetLayout surfaceSetLayout_;
   vk::PipelineLayout layout_;
   vk::PipelineCache cache_;
   std::unordered_map<PipelineKey, vk::Pipeline, PipelineKeyHash> pipelines_;

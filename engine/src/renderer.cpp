@@ -21,6 +21,7 @@
 #include "gpu_layout.hpp"
 #include "pipeline_library.hpp"
 #include "renderer_internal.hpp"
+#include "texture/surface_cache.hpp"
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
@@ -79,6 +80,8 @@ struct GpuMesh {
   vk::Buffer indices;
   std::uint32_t indexCount = 0;
   VkDescriptorSet set = VK_NULL_HANDLE;
+  // gpu::SurfaceVertex per vertex, made on the first surface draw of the mesh.
+  vk::Buffer surfaceVertices;
   // isClosedOutward(mesh), checked once at upload, and a sphere around the positions: what the
   // automatic culling of hidden back faces needs (hiddenFacesCulled).
   bool closed = false;
@@ -108,6 +111,8 @@ struct FrameSlot {
   RenderTarget target;
   // Keeps every mesh the frame draws alive (and its GPU copy out of the sweep) until it is done.
   std::vector<std::shared_ptr<const Mesh>> meshesInUse;
+  // ... and every surface material (with its textures) it samples.
+  std::vector<std::shared_ptr<const SurfaceMaterial>> surfacesInUse;
   FrameStats stats;
   Clock::time_point submittedAt;
   std::uint64_t id = 0;  // the frame it holds; 0 when free
@@ -118,7 +123,66 @@ struct DrawItem {
   std::uint32_t objectIndex;
   const GpuMesh* mesh;
   PipelineKey key;
+  VkDescriptorSet surfaceSet = VK_NULL_HANDLE;  // textured surfaces: set 2
 };
+
+// The material a surface draw's lighting loop multiplies per fragment (Phong): the products
+// k * I become the light's own colours, the constant term the ambient sum (surface.glsl).
+gpu::MaterialData unitMaterial() {
+  const glm::vec4 one(1.0f);
+  return {one, one, one, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec4(0.0f)};
+}
+
+// Gouraud's and Flat's lighting of a surface: the factors' values, emission added per fragment.
+gpu::MaterialData splitMaterial(const Material& m) {
+  gpu::MaterialData data = toGpu(m);
+  data.emission = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  return data;
+}
+
+void fillSurfaceData(const SurfaceMaterial& s, gpu::ObjectData& data) {
+  data.surface[0] = s.baseColorFactor;
+  data.surface[1] = glm::vec4(s.emissiveFactor, s.alphaCutoff);
+  data.surface[2] =
+      glm::vec4(s.metallicFactor, s.roughnessFactor, s.normalScale, s.occlusionStrength);
+  const std::optional<TextureBinding>* bindings[5] = {&s.baseColor, &s.metallicRoughness, &s.normal,
+                                                      &s.occlusion, &s.emissive};
+  for (int k = 0; k < 5; ++k) {
+    glm::vec3 row0(1.0f, 0.0f, 0.0f);
+    glm::vec3 row1(0.0f, 1.0f, 0.0f);
+    float set = 0.0f;
+    if (const std::optional<TextureBinding>& b = *bindings[k]; b) {
+      b->transform.rows(row0, row1);
+      set = b->texCoord == 1 ? 1.0f : 0.0f;
+    }
+    data.uvTransform[2 * k] = glm::vec4(row0, set);
+    data.uvTransform[2 * k + 1] = glm::vec4(row1, 0.0f);
+  }
+}
+
+// The surface stream of a mesh: absent attributes are 0 (texture coordinates, tangents) and 1
+// (colour).
+std::vector<gpu::SurfaceVertex> surfaceVertices(const Mesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  auto check = [&](std::size_t size, const char* field) {
+    if (size != 0 && size != n)
+      throw InputError("<mesh>", field, std::to_string(size),
+                       "expected none or one per position (" + std::to_string(n) + ")");
+  };
+  check(mesh.texcoords0.size(), "texcoords0");
+  check(mesh.texcoords1.size(), "texcoords1");
+  check(mesh.colors.size(), "colors");
+  check(mesh.tangents.size(), "tangents");
+  std::vector<gpu::SurfaceVertex> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::vec2 uv0 = mesh.texcoords0.empty() ? glm::vec2(0.0f) : mesh.texcoords0[i];
+    const glm::vec2 uv1 = mesh.texcoords1.empty() ? glm::vec2(0.0f) : mesh.texcoords1[i];
+    out[i].texcoords = glm::vec4(uv0, uv1);
+    out[i].color = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[i];
+    out[i].tangent = mesh.tangents.empty() ? glm::vec4(0.0f) : mesh.tangents[i];
+  }
+  return out;
+}
 
 // True when none of the object's back faces can be seen, so culling them leaves every pixel as
 // it is: the mesh is closed with outward winding, the object is opaque, and the whole bounding
@@ -127,6 +191,9 @@ struct DrawItem {
 bool hiddenFacesCulled(const Object& object, const GpuMesh& mesh, const glm::mat4& modelView,
                        const Camera& camera) {
   if (!mesh.closed || object.cull != CullMode::None || object.translucent()) return false;
+  // A masked surface has holes through which its back faces show.
+  if (object.material.surface && object.material.surface->alphaMode == AlphaMode::Mask)
+    return false;
   const glm::mat3 linear(modelView);
   const float scale =
       std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
@@ -177,7 +244,9 @@ struct Renderer::Impl {
                  options.onValidationMessage, geometryShaderWanted(options.flatStrategy),
                  options.instanceExtensions, options.canPresent}),
         flatStrategy(resolve(options.flatStrategy, context)),
-        pipelines(context, flatStrategy == FlatStrategy::GeometryStage) {
+        // The geometry stage wherever the device has it: flat textured surfaces always use it.
+        pipelines(context, context.geometryShaderEnabled()),
+        surfaces(context, pipelines.surfaceSetLayout(), options.maxAnisotropy) {
     if (options.keepAllocatorMemory) keepAllocatorMemory();
     if (options.framesInFlight < 1 || options.framesInFlight > kMaxFramesInFlight)
       throw InputError("<renderer options>", "framesInFlight",
@@ -437,7 +506,9 @@ struct Renderer::Impl {
                              " frames in flight are uncollected; collect one first");
     FrameSlot& slot = *free;
     slot.meshesInUse.clear();
+    slot.surfacesInUse.clear();
     sweepMeshes();
+    surfaces.sweep();
     FrameStats stats;
     ensureTarget(slot, settings);
     ensureObjectCapacity(slot, scene.objects.size());
@@ -515,6 +586,40 @@ struct Renderer::Impl {
                                     ? 1u
                                     : 0u;
       const GpuMesh& mesh = upload(object.mesh);
+      const std::shared_ptr<const SurfaceMaterial>& surface = object.material.surface;
+      VkDescriptorSet surfaceSet = VK_NULL_HANDLE;
+      if (surface) {
+        if (key.method == static_cast<std::uint32_t>(ShadingMethod::Flat)) {
+          if (!context.geometryShaderEnabled())
+            throw DeviceError("flat shading of a textured surface needs geometry shaders, which " +
+                              context.deviceName() + " lacks (or FlatStrategy::VertexPulling)");
+          key.flatInGeometryStage = 1;
+        }
+        key.surface = texture::surfaceFeatures(*surface);
+        key.specular = 1;
+        fillSurfaceData(*surface, data);
+        if (key.method == static_cast<std::uint32_t>(ShadingMethod::Phong)) {
+          data.front = unitMaterial();
+          data.back = unitMaterial();
+        } else {
+          data.front = splitMaterial(object.material);
+          data.back = splitMaterial(object.backMaterial.value_or(object.material));
+        }
+        texture::SurfaceCache::Uploads uploads;
+        surfaceSet = surfaces.set(surface, uploads);
+        stats.texturesUploaded += uploads.textures;
+        stats.textureUploadMs += uploads.ms;
+        slot.surfacesInUse.push_back(surface);
+        GpuMesh& writable = meshes.at(object.mesh.get());
+        if (writable.surfaceVertices.get() == VK_NULL_HANDLE) {
+          const std::vector<gpu::SurfaceVertex> stream = surfaceVertices(*object.mesh);
+          writable.surfaceVertices = vk::Buffer(
+              context, std::max<VkDeviceSize>(stream.size() * sizeof(gpu::SurfaceVertex), 48),
+              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+          if (!stream.empty())
+            writable.surfaceVertices.write(stream.data(), stream.size() * sizeof(stream[0]));
+        }
+      }
       if (settings.cullHiddenFaces && hiddenFacesCulled(object, mesh, modelView, scene.camera)) {
         // A mirroring matrix turns the outward faces clockwise on screen: cull the other side.
         key.cullMode = glm::determinant(glm::mat3(modelView)) < 0.0f ? VK_CULL_MODE_FRONT_BIT
@@ -525,10 +630,11 @@ struct Renderer::Impl {
         const gpu::PackingShape shape{key.lightCount,       key.lightKinds,    key.lightAttenuated,
                                       key.lightGltfFalloff, key.twoSided != 0, key.specular != 0};
         key.packedSlots = gpu::packedInterfaceSize(gpu::packedSlotCount(shape));
+        if (surface && key.packedSlots > gpu::kMaxSurfacePackedSlots) key.packedSlots = 0;
         if (key.packedSlots != 0) gpu::packFragmentData(shape, frameData, data);
       }
       std::memcpy(objects + i * objectStride, &data, sizeof(data));
-      DrawItem item{static_cast<std::uint32_t>(i), &mesh, key};
+      DrawItem item{static_cast<std::uint32_t>(i), &mesh, key, surfaceSet};
       slot.meshesInUse.push_back(object.mesh);
       stats.triangles += item.mesh->indexCount / 3;
       if (key.blend)
@@ -604,6 +710,7 @@ struct Renderer::Impl {
       stats.readbackMs = msSince(readStart);
     }
     slot.meshesInUse.clear();
+    slot.surfacesInUse.clear();
     last = stats;
     return stats;
   }
@@ -699,9 +806,10 @@ struct Renderer::Impl {
         bound = drawPipelines[i];
       }
       const auto objectOffset = static_cast<std::uint32_t>(item.objectIndex * objectStride);
-      const std::array<VkDescriptorSet, 2> sets = {slot.frameSet, item.mesh->set};
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 2,
-                              sets.data(), 1, &objectOffset);
+      const std::array<VkDescriptorSet, 3> sets = {slot.frameSet, item.mesh->set, item.surfaceSet};
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0,
+                              item.surfaceSet != VK_NULL_HANDLE ? 3 : 2, sets.data(), 1,
+                              &objectOffset);
       if (item.key.method == static_cast<std::uint32_t>(ShadingMethod::Flat) &&
           !item.key.flatInGeometryStage) {
         // Flat pulls its whole triangle in the vertex shader: one invocation per corner.
@@ -710,6 +818,10 @@ struct Renderer::Impl {
         const VkBuffer vertexBuffer = item.mesh->vertices.get();
         const VkDeviceSize zero = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &zero);
+        if (item.surfaceSet != VK_NULL_HANDLE) {
+          const VkBuffer surfaceBuffer = item.mesh->surfaceVertices.get();
+          vkCmdBindVertexBuffers(cmd, 1, 1, &surfaceBuffer, &zero);
+        }
         vkCmdBindIndexBuffer(cmd, item.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, item.mesh->indexCount, 1, 0, 0, 0);
       }
@@ -732,6 +844,7 @@ struct Renderer::Impl {
   vk::Context context;
   FlatStrategy flatStrategy;  // resolved: never Automatic
   PipelineLibrary pipelines;
+  texture::SurfaceCache surfaces;
   vk::CommandPool commandPool;
   std::vector<vk::DescriptorPool> descriptorPools;
   std::unordered_map<VkDescriptorSet, VkDescriptorPool> setPools;

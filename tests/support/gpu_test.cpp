@@ -24,6 +24,9 @@ Renderer& sharedRenderer() {
   static Renderer renderer([] {
     RendererOptions options;
     options.validation = true;
+    // Textures are sampled by docs/SHADING_MODEL.md's rule, which the reference repeats;
+    // anisotropic filtering is the device's own (surface_test checks it separately).
+    options.maxAnisotropy = 1.0f;
     options.onValidationMessage = [](const std::string& message) {
       std::lock_guard lock(messageMutex());
       messages().push_back(message);

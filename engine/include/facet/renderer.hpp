@@ -52,6 +52,11 @@ struct RendererOptions {
   // M_TRIM_THRESHOLD 256 MiB) so that lavapipe's per-frame bins are not returned to the kernel
   // and faulted in again every frame. Process-wide, set by the first renderer that asks.
   bool keepAllocatorMemory = true;
+  // Textures (glTF materials): the most anisotropic filtering asked for, clamped to the device's
+  // limit; 1 turns it off, and devices without samplerAnisotropy never use it. Off, sampling
+  // follows docs/SHADING_MODEL.md exactly (the CPU reference's rule); on, minified textures at
+  // grazing angles stay sharp by the device's own footprint rule.
+  float maxAnisotropy = 8.0f;
 };
 
 struct RenderSettings {
@@ -80,7 +85,9 @@ struct FrameStats {
   double readbackMs = 0.0;
   int pipelinesCreated = 0;
   std::uint64_t triangles = 0;
-  int hiddenFacesCulled = 0;  // objects drawn with their hidden back faces culled
+  int hiddenFacesCulled = 0;     // objects drawn with their hidden back faces culled
+  int texturesUploaded = 0;      // textures this frame put on the device (0 once they are there)
+  double textureUploadMs = 0.0;  // their mip chains and uploads
 };
 
 class Renderer;

@@ -166,6 +166,13 @@ Context::Context(const ContextOptions& options) : options_(options) {
     geometryShader_ = supported.geometryShader == VK_TRUE;
     deviceFeatures.features.geometryShader = supported.geometryShader;
   }
+  {
+    // Anisotropic filtering of textures, where the device has it (RendererOptions).
+    VkPhysicalDeviceFeatures supported{};
+    vkGetPhysicalDeviceFeatures(physicalDevice_, &supported);
+    samplerAnisotropy_ = supported.samplerAnisotropy == VK_TRUE;
+    deviceFeatures.features.samplerAnisotropy = supported.samplerAnisotropy;
+  }
   deviceFeatures.pNext = &features13;
   VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   deviceInfo.pNext = &deviceFeatures;

@@ -44,6 +44,7 @@ class Context {
   std::string deviceName() const { return properties_.deviceName; }
   std::uint64_t validationMessageCount() const { return validationMessages_.load(); }
   bool geometryShaderEnabled() const { return geometryShader_; }
+  bool samplerAnisotropyEnabled() const { return samplerAnisotropy_; }
   bool presentationEnabled() const { return static_cast<bool>(options_.canPresent); }
   bool isCpuDevice() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
 
@@ -67,6 +68,7 @@ class Context {
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queueFamily_ = 0;
   bool geometryShader_ = false;
+  bool samplerAnisotropy_ = false;
   std::atomic<std::uint64_t> validationMessages_{0};
 };
 

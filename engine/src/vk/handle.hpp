@@ -53,6 +53,7 @@ using Semaphore = DeviceHandle<VkSemaphore, vkDestroySemaphore>;
 using BufferHandle = DeviceHandle<VkBuffer, vkDestroyBuffer>;
 using ImageHandle = DeviceHandle<VkImage, vkDestroyImage>;
 using ImageView = DeviceHandle<VkImageView, vkDestroyImageView>;
+using Sampler = DeviceHandle<VkSampler, vkDestroySampler>;
 using DeviceMemory = DeviceHandle<VkDeviceMemory, vkFreeMemory>;
 using Swapchain = DeviceHandle<VkSwapchainKHR, vkDestroySwapchainKHR>;
 

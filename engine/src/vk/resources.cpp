@@ -36,14 +36,15 @@ void Buffer::write(const void* data, VkDeviceSize bytes, VkDeviceSize offset) {
 }
 
 Image2D::Image2D(const Context& context, std::uint32_t width, std::uint32_t height, VkFormat format,
-                 VkImageUsageFlags usage, VkImageAspectFlags aspect, VkSampleCountFlagBits samples)
-    : format_(format), width_(width), height_(height) {
+                 VkImageUsageFlags usage, VkImageAspectFlags aspect, VkSampleCountFlagBits samples,
+                 std::uint32_t mipLevels)
+    : format_(format), width_(width), height_(height), mipLevels_(mipLevels) {
   VkDevice device = context.device();
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {width, height, 1};
-  info.mipLevels = 1;
+  info.mipLevels = mipLevels;
   info.arrayLayers = 1;
   info.samples = samples;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -69,7 +70,7 @@ Image2D::Image2D(const Context& context, std::uint32_t width, std::uint32_t heig
   viewInfo.image = image;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
   viewInfo.format = format;
-  viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+  viewInfo.subresourceRange = {aspect, 0, mipLevels, 0, 1};
   VkImageView view = VK_NULL_HANDLE;
   FACET_VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
   view_ = ImageView(device, view);

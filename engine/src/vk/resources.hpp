@@ -30,19 +30,21 @@ class Buffer {
   void* mapped_ = nullptr;
 };
 
-// A 2D colour or depth attachment in device-local memory, with one view.
+// A 2D colour or depth attachment, or a sampled texture with its mip levels, in device-local
+// memory, with one view over every level.
 class Image2D {
  public:
   Image2D() = default;
   Image2D(const Context& context, std::uint32_t width, std::uint32_t height, VkFormat format,
           VkImageUsageFlags usage, VkImageAspectFlags aspect,
-          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, std::uint32_t mipLevels = 1);
 
   VkImage get() const { return image_.get(); }
   VkImageView view() const { return view_.get(); }
   VkFormat format() const { return format_; }
   std::uint32_t width() const { return width_; }
   std::uint32_t height() const { return height_; }
+  std::uint32_t mipLevels() const { return mipLevels_; }
 
  private:
   DeviceMemory memory_;  // destroyed after the image and view (members die in reverse order)
@@ -51,6 +53,7 @@ class Image2D {
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   std::uint32_t width_ = 0;
   std::uint32_t height_ = 0;
+  std::uint32_t mipLevels_ = 1;
 };
 
 }  // namespace facet::vk

@@ -1,0 +1,222 @@
+// Textured surfaces: glTF's metallic-roughness material evaluated per fragment, the rule of
+// docs/SHADING_MODEL.md, "Textured surfaces". Included after lighting.glsl by the modules built
+// with FACET_SURFACE = 1 (shaders/CMakeLists.txt); lecture materials never reach this file, so
+// their code and its arithmetic are exactly as before.
+//
+// The lighting here is written out again rather than shared with shadeUnclamped(): the lecture
+// scenes are compared bit for bit across variants, and moving their arithmetic into a shared
+// function lets the compiler contract it differently. The two loops must agree on every rule.
+//
+// Varyings of the surface interface (the same locations in every stage that has them):
+//   Phong:          0 eye position, 1 eye normal
+//   Gouraud, Flat:  0 D front, 1 S front, 2 D back, 3 S back (flat for Flat)
+//   all:            4 uv of base colour (xy) and metallic-roughness (zw), 5 uv of normal (xy) and
+//                   occlusion (zw), 6 uv of emissive (xy), 7 COLOR_0, 8 eye tangent (Phong),
+//                   9.. the material's factors (flat; surfaceFactor[3]), then Phong's packed data
+// The uv of each texture is its TEXCOORD set through its transform, computed per vertex: the
+// transform is affine, so it commutes with the interpolation.
+
+const uint SURFACE_BASE_COLOR = 1u;
+const uint SURFACE_METALLIC_ROUGHNESS = 2u;
+const uint SURFACE_NORMAL = 4u;
+const uint SURFACE_OCCLUSION = 8u;
+const uint SURFACE_EMISSIVE = 16u;
+const uint SURFACE_MASK = 32u;   // alphaMode MASK: discard below the cut-off
+const uint SURFACE_BLEND = 64u;  // alphaMode BLEND: alpha from the surface
+
+bool surfaceHas(uint feature) {
+  return (SURFACE_FEATURES & feature) != 0u;
+}
+
+// docs/GLTF.md: Beckmann's peak curvature, alpha = r^2, shininess = 2 / alpha^2 - 2, capped.
+const float GLTF_MAX_SHININESS = 8192.0;
+float shininessFromRoughness(float roughness) {
+  float alpha = clamp(roughness, 0.0, 1.0);
+  alpha *= alpha;
+  float alpha2 = alpha * alpha;
+  return alpha2 <= 2.0 / (GLTF_MAX_SHININESS + 2.0) ? GLTF_MAX_SHININESS
+                                                    : max(2.0 / alpha2 - 2.0, 0.0);
+}
+
+#if defined(FACET_FRAGMENT_STAGE)
+layout(set = 2, binding = 0) uniform sampler2D baseColorTexture;
+layout(set = 2, binding = 1) uniform sampler2D metallicRoughnessTexture;
+layout(set = 2, binding = 2) uniform sampler2D normalTexture;
+layout(set = 2, binding = 3) uniform sampler2D occlusionTexture;
+layout(set = 2, binding = 4) uniform sampler2D emissiveTexture;
+#endif
+
+#if !defined(FACET_FRAGMENT_STAGE) && !defined(FACET_GEOMETRY_STAGE)
+// Texture k's coordinates at this vertex.
+vec2 surfaceUv(uint k, vec4 texcoords) {
+  vec4 row0 = object.uvTransform[2u * k];
+  vec4 row1 = object.uvTransform[2u * k + 1u];
+  vec2 uv = row0.w > 0.5 ? texcoords.zw : texcoords.xy;
+  return vec2(dot(row0.xyz, vec3(uv, 1.0)), dot(row1.xyz, vec3(uv, 1.0)));
+}
+#endif
+
+#if !defined(FACET_FRAGMENT_STAGE) || FACET_PACKED_SLOTS == 0
+// Gouraud's and Flat's lighting, kept in two parts (docs/SHADING_MODEL.md): D, every ambient
+// and diffuse term (rgb; a = k_d.a), and S, every specular term. The material is the object
+// block's, which the CPU fills with the factors' values and no emission for surface draws.
+void shadeSplit(vec3 P, vec3 rawN, bool back, out vec4 D, out vec3 S) {
+  vec3 d = constantTerm(back);
+  vec3 s = vec3(0.0);
+
+  float n2 = dot(rawN, rawN);
+  bool hasNormal = n2 >= ZERO_LENGTH2;
+  vec3 N = rawN * inversesqrt(max(n2, ZERO_LENGTH2));
+  float p2 = dot(P, P);
+  vec3 V = p2 > 0.0 ? -P * inversesqrt(max(p2, 1e-30)) : vec3(0.0, 0.0, 1.0);
+
+  for (uint i = 0u; i < LIGHT_COUNT; ++i) {
+    uint kind = lightKind(i);
+    vec3 L;
+    float att = 1.0;
+    float spot = 1.0;
+    bool atPoint = false;
+    if (kind == LIGHT_DIRECTIONAL) {
+      L = lightPosition(i);
+    } else {
+      vec3 toLight = lightPosition(i) - P;
+      float d2 = dot(toLight, toLight);
+      atPoint = d2 < LIGHT_AT_POINT * LIGHT_AT_POINT;
+      float invD = inversesqrt(max(d2, 1e-30));
+      L = toLight * invD;
+      if (lightAttenuated(i)) {
+        float dist = d2 * invD;
+        vec3 abc = lightAttenuation(i);
+        att = 1.0 / max(abc.x + dist * (abc.y + abc.z * dist), MIN_DENOMINATOR);
+      }
+      if (lightGltfFalloff(i)) {
+        float range = lightRange(i);
+        float r = d2 * invD / max(range, 1e-30);
+        att *= range > 0.0 ? clamp(1.0 - (r * r) * (r * r), 0.0, 1.0) : 1.0;
+      }
+      if (kind == LIGHT_SPOT) {
+        float c = dot(-L, lightSpotDirection(i));
+        if (lightGltfFalloff(i)) {
+          float cosOuter = lightCosCutoff(i);
+          float width = max(lightCosInner(i) - cosOuter, 0.001);
+          float t = clamp((c - cosOuter) / width, 0.0, 1.0);
+          spot = t * t;
+        } else {
+          spot = c >= lightCosCutoff(i) ? definedPow(c, lightSpotExponent(i)) : 0.0;
+        }
+      }
+    }
+    vec3 ambient = lightPlain(i) ? vec3(0.0) : ambientProduct(i, back);
+    float ln = dot(L, N);
+    vec3 diffuseTerm = ambient + (hasNormal ? max(ln, 0.0) : 0.0) * diffuseProduct(i, back);
+    vec3 h = L + V;
+    float h2 = dot(h, h);
+    float nh = dot(N, h * inversesqrt(max(h2, ZERO_LENGTH2)));
+    float highlight = definedPow(nh, shininess(i, back));
+    bool lit = hasNormal && ln > 0.0 && h2 >= ZERO_LENGTH2;
+    vec3 specularTerm = (lit ? highlight : 0.0) * specularProduct(i, back);
+    d += atPoint ? ambient : att * spot * diffuseTerm;
+    s += atPoint ? vec3(0.0) : att * spot * specularTerm;
+  }
+  D = vec4(clamp(d, 0.0, MAX_UNCLAMPED), materialAlpha(back));
+  S = clamp(s, 0.0, MAX_UNCLAMPED);
+  if (GOURAUD_CLAMP_VERTEX) {
+    D.rgb = clamp(D.rgb, 0.0, 1.0);
+    S = clamp(S, 0.0, 1.0);
+  }
+}
+#endif
+
+#if defined(FACET_FRAGMENT_STAGE)
+// The material at this fragment (Phong's per-fragment rule).
+struct SurfacePoint {
+  vec3 ka;
+  vec3 kd;
+  vec3 ks;
+  vec3 ke;
+  float shininess;
+  float alpha;  // before the alpha mode is applied
+};
+
+// The equation with the fragment's material. The light data are the packed slots (or the
+// blocks) of a unit material, so diffuseProduct(i) is I_d, constantTerm the ambient sum.
+vec4 shadeSurface(vec3 P, vec3 rawN, bool back, SurfacePoint m) {
+  vec3 color = m.ke + m.ka * constantTerm(back);
+
+  float n2 = dot(rawN, rawN);
+  bool hasNormal = n2 >= ZERO_LENGTH2;
+  vec3 N = rawN * inversesqrt(max(n2, ZERO_LENGTH2));
+  float p2 = dot(P, P);
+  vec3 V = p2 > 0.0 ? -P * inversesqrt(max(p2, 1e-30)) : vec3(0.0, 0.0, 1.0);
+
+  for (uint i = 0u; i < LIGHT_COUNT; ++i) {
+    uint kind = lightKind(i);
+    vec3 L;
+    float att = 1.0;
+    float spot = 1.0;
+    bool atPoint = false;
+    if (kind == LIGHT_DIRECTIONAL) {
+      L = lightPosition(i);
+    } else {
+      vec3 toLight = lightPosition(i) - P;
+      float d2 = dot(toLight, toLight);
+      atPoint = d2 < LIGHT_AT_POINT * LIGHT_AT_POINT;
+      float invD = inversesqrt(max(d2, 1e-30));
+      L = toLight * invD;
+      if (lightAttenuated(i)) {
+        float d = d2 * invD;
+        vec3 abc = lightAttenuation(i);
+        att = 1.0 / max(abc.x + d * (abc.y + abc.z * d), MIN_DENOMINATOR);
+      }
+      if (lightGltfFalloff(i)) {
+        float range = lightRange(i);
+        float r = d2 * invD / max(range, 1e-30);
+        att *= range > 0.0 ? clamp(1.0 - (r * r) * (r * r), 0.0, 1.0) : 1.0;
+      }
+      if (kind == LIGHT_SPOT) {
+        float c = dot(-L, lightSpotDirection(i));
+        if (lightGltfFalloff(i)) {
+          float cosOuter = lightCosCutoff(i);
+          float width = max(lightCosInner(i) - cosOuter, 0.001);
+          float t = clamp((c - cosOuter) / width, 0.0, 1.0);
+          spot = t * t;
+        } else {
+          spot = c >= lightCosCutoff(i) ? definedPow(c, lightSpotExponent(i)) : 0.0;
+        }
+      }
+    }
+    vec3 ambient = lightPlain(i) ? vec3(0.0) : m.ka * ambientProduct(i, back);
+    float ln = dot(L, N);
+    vec3 term = ambient + (hasNormal ? max(ln, 0.0) : 0.0) * m.kd * diffuseProduct(i, back);
+    vec3 h = L + V;
+    float h2 = dot(h, h);
+    float nh = dot(N, h * inversesqrt(max(h2, ZERO_LENGTH2)));
+    float highlight = definedPow(nh, m.shininess);
+    bool lit = hasNormal && ln > 0.0 && h2 >= ZERO_LENGTH2;
+    term += (lit ? highlight : 0.0) * m.ks * specularProduct(i, back);
+    color += atPoint ? ambient : att * spot * term;
+  }
+  return vec4(clamp(color, 0.0, MAX_UNCLAMPED), m.alpha);
+}
+
+// The normal map's normal (docs/SHADING_MODEL.md): N_g normalised, T made orthogonal to it,
+// B = w cross(N_g, T); N_g itself where there is no usable frame.
+vec3 perturbedNormal(vec3 geometric, vec4 tangent, vec3 sampled, float scale) {
+  float g2 = dot(geometric, geometric);
+  if (g2 < ZERO_LENGTH2) return geometric;
+  vec3 Ng = geometric * inversesqrt(g2);
+  vec3 t = tangent.xyz - Ng * dot(Ng, tangent.xyz);
+  float t2 = dot(t, t);
+  if (t2 < ZERO_LENGTH2) return Ng;
+  vec3 T = t * inversesqrt(t2);
+  vec3 B = (tangent.w < 0.0 ? -1.0 : 1.0) * cross(Ng, T);
+  vec3 n = (2.0 * sampled - 1.0) * vec3(scale, scale, 1.0);
+  return T * n.x + B * n.y + Ng * n.z;
+}
+
+// MASK discards below the cut-off and is opaque above it; OPAQUE is opaque.
+float surfaceAlpha(float alpha, float cutoff) {
+  if (surfaceHas(SURFACE_MASK) && alpha < cutoff) discard;
+  return surfaceHas(SURFACE_BLEND) ? alpha : 1.0;
+}
+#endif
