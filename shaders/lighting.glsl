@@ -51,7 +51,7 @@ layout(constant_id = 9) const uint SURFACE_FEATURES = 0u;
 const uint MAX_LIGHTS = 16u;
 // The packed per-object array the CPU fills for the Phong fragment stage (gpu_layout.hpp).
 const uint MAX_PACKED_SLOTS = 30u;
-const float ZERO_LENGTH2 = 1e-12;   // |N|^2 and |L + V|^2 below this are treated as zero
+const float ZERO_LENGTH2 = 1e-12;  // |N|^2 and |L + V|^2 below this are treated as zero
 const float LIGHT_AT_POINT = 1e-6;  // a point light closer than this gives its ambient term only
 const float MIN_DENOMINATOR = 1e-30;
 // The unclamped colour Gouraud interpolates is bounded to this, so that an extreme but valid
@@ -82,7 +82,7 @@ struct MaterialData {
 };
 
 struct LightData {
-  vec4 position;  // eye space; w = 0 directional
+  vec4 position;     // eye space; w = 0 directional
   vec4 ambient;
   vec4 diffuse;
   vec4 specular;
@@ -91,15 +91,9 @@ struct LightData {
   vec4 spotParams;   // x: exponent; glTF falloff: y cos(inner angle), z range (0: none)
 };
 
-uint lightKind(uint i) {
-  return (LIGHT_KINDS >> (2u * i)) & 3u;
-}
-bool lightAttenuated(uint i) {
-  return ((LIGHT_ATTENUATED >> i) & 1u) != 0u;
-}
-bool lightGltfFalloff(uint i) {
-  return ((LIGHT_GLTF_FALLOFF >> i) & 1u) != 0u;
-}
+uint lightKind(uint i) { return (LIGHT_KINDS >> (2u * i)) & 3u; }
+bool lightAttenuated(uint i) { return ((LIGHT_ATTENUATED >> i) & 1u) != 0u; }
+bool lightGltfFalloff(uint i) { return ((LIGHT_GLTF_FALLOFF >> i) & 1u) != 0u; }
 // A plain light has att = spot = 1 everywhere, so its ambient term is a constant of the draw.
 bool lightPlain(uint i) {
   return lightKind(i) != LIGHT_SPOT && !lightAttenuated(i) && !lightGltfFalloff(i);
@@ -110,24 +104,18 @@ bool lightPlain(uint i) {
 // back's when two-sided. Then per light: its position (w: cos cutoff); for a spot its direction
 // (w: exponent, or cos(inner) with glTF falloff); for attenuation or glTF falloff (a, b, c,
 // range); then per side: k_d I_d (w: shininess), k_s I_s when SPECULAR, k_a I_a unless plain.
-uint sideCount() {
-  return TWO_SIDED ? 2u : 1u;
-}
+uint sideCount() { return TWO_SIDED ? 2u : 1u; }
 uint lightGeometrySlots(uint i) {
   return 1u + (lightKind(i) == LIGHT_SPOT ? 1u : 0u) +
          ((lightAttenuated(i) || lightGltfFalloff(i)) ? 1u : 0u);
 }
-uint lightMaterialSlots(uint i) {
-  return 1u + (SPECULAR ? 1u : 0u) + (lightPlain(i) ? 0u : 1u);
-}
+uint lightMaterialSlots(uint i) { return 1u + (SPECULAR ? 1u : 0u) + (lightPlain(i) ? 0u : 1u); }
 uint lightBase(uint i) {
   uint base = sideCount();
   for (uint j = 0u; j < i; ++j) base += lightGeometrySlots(j) + sideCount() * lightMaterialSlots(j);
   return base;
 }
-uint packedSlotCount() {
-  return lightBase(LIGHT_COUNT);
-}
+uint packedSlotCount() { return lightBase(LIGHT_COUNT); }
 uint materialSlot(uint i, uint side) {
   return lightBase(i) + lightGeometrySlots(i) + side * lightMaterialSlots(i);
 }
@@ -136,17 +124,14 @@ uint materialSlot(uint i, uint side) {
 // ---- Fragment stage, packed: every value comes from a flat input. ----
 layout(location = FACET_PACKED_LOCATION) flat in vec4 packedIn[FACET_PACKED_SLOTS];
 
-vec4 packedSlot(uint s) {
-  return packedIn[s];
-}
+vec4 packedSlot(uint s) { return packedIn[s]; }
 #else
 // ---- Uniform blocks: vertex and geometry stages, and the fragment stage's fallback. ----
 layout(std140, set = 0, binding = 0) uniform FrameData {
   mat4 projection;
   vec4 globalAmbient;
   LightData lights[MAX_LIGHTS];
-}
-frame;
+} frame;
 
 struct ObjectData {
   mat4 modelView;
@@ -169,48 +154,22 @@ layout(std140, set = 0, binding = 1) uniform ObjectBlock {
   ObjectData object;
 };
 
-vec4 packedSlot(uint s) {
-  return object.packed[s];
-}
+vec4 packedSlot(uint s) { return object.packed[s]; }
 #endif
 
 #if FACET_PACKED_SLOTS > 0 && defined(FACET_FRAGMENT_STAGE)
-vec3 constantTerm(bool back) {
-  return packedSlot(back ? 1u : 0u).rgb;
-}
-float materialAlpha(bool back) {
-  return packedSlot(back ? 1u : 0u).a;
-}
-vec3 lightPosition(uint i) {
-  return packedSlot(lightBase(i)).xyz;
-}
-float lightCosCutoff(uint i) {
-  return packedSlot(lightBase(i)).w;
-}
-vec3 lightSpotDirection(uint i) {
-  return packedSlot(lightBase(i) + 1u).xyz;
-}
-float lightSpotExponent(uint i) {
-  return packedSlot(lightBase(i) + 1u).w;
-}
-float lightCosInner(uint i) {
-  return packedSlot(lightBase(i) + 1u).w;
-}
-uint falloffSlot(uint i) {
-  return lightBase(i) + (lightKind(i) == LIGHT_SPOT ? 2u : 1u);
-}
-vec3 lightAttenuation(uint i) {
-  return packedSlot(falloffSlot(i)).xyz;
-}
-float lightRange(uint i) {
-  return packedSlot(falloffSlot(i)).w;
-}
-float shininess(uint i, bool back) {
-  return packedSlot(materialSlot(i, back ? 1u : 0u)).w;
-}
-vec3 diffuseProduct(uint i, bool back) {
-  return packedSlot(materialSlot(i, back ? 1u : 0u)).rgb;
-}
+vec3 constantTerm(bool back) { return packedSlot(back ? 1u : 0u).rgb; }
+float materialAlpha(bool back) { return packedSlot(back ? 1u : 0u).a; }
+vec3 lightPosition(uint i) { return packedSlot(lightBase(i)).xyz; }
+float lightCosCutoff(uint i) { return packedSlot(lightBase(i)).w; }
+vec3 lightSpotDirection(uint i) { return packedSlot(lightBase(i) + 1u).xyz; }
+float lightSpotExponent(uint i) { return packedSlot(lightBase(i) + 1u).w; }
+float lightCosInner(uint i) { return packedSlot(lightBase(i) + 1u).w; }
+uint falloffSlot(uint i) { return lightBase(i) + (lightKind(i) == LIGHT_SPOT ? 2u : 1u); }
+vec3 lightAttenuation(uint i) { return packedSlot(falloffSlot(i)).xyz; }
+float lightRange(uint i) { return packedSlot(falloffSlot(i)).w; }
+float shininess(uint i, bool back) { return packedSlot(materialSlot(i, back ? 1u : 0u)).w; }
+vec3 diffuseProduct(uint i, bool back) { return packedSlot(materialSlot(i, back ? 1u : 0u)).rgb; }
 vec3 specularProduct(uint i, bool back) {
   return packedSlot(materialSlot(i, back ? 1u : 0u) + 1u).rgb;
 }
@@ -219,18 +178,10 @@ vec3 ambientProduct(uint i, bool back) {
 }
 #else
 // Field by field: a whole block struct chosen by ?: makes glslang emit a mistyped copy.
-vec4 materialAmbient(bool back) {
-  return back ? object.back.ambient : object.front.ambient;
-}
-vec4 materialDiffuse(bool back) {
-  return back ? object.back.diffuse : object.front.diffuse;
-}
-vec4 materialSpecular(bool back) {
-  return back ? object.back.specular : object.front.specular;
-}
-vec4 materialEmission(bool back) {
-  return back ? object.back.emission : object.front.emission;
-}
+vec4 materialAmbient(bool back) { return back ? object.back.ambient : object.front.ambient; }
+vec4 materialDiffuse(bool back) { return back ? object.back.diffuse : object.front.diffuse; }
+vec4 materialSpecular(bool back) { return back ? object.back.specular : object.front.specular; }
+vec4 materialEmission(bool back) { return back ? object.back.emission : object.front.emission; }
 // The same sums as the CPU's packing, in the same order, so both paths give the same colour.
 vec3 constantTerm(bool back) {
   vec3 ka = materialAmbient(back).rgb;
@@ -239,33 +190,15 @@ vec3 constantTerm(bool back) {
     if (lightPlain(i)) c += ka * frame.lights[i].ambient.rgb;
   return c;
 }
-float materialAlpha(bool back) {
-  return materialDiffuse(back).a;
-}
-vec3 lightPosition(uint i) {
-  return frame.lights[i].position.xyz;
-}
-float lightCosCutoff(uint i) {
-  return frame.lights[i].spot.w;
-}
-vec3 lightSpotDirection(uint i) {
-  return frame.lights[i].spot.xyz;
-}
-float lightSpotExponent(uint i) {
-  return frame.lights[i].spotParams.x;
-}
-float lightCosInner(uint i) {
-  return frame.lights[i].spotParams.y;
-}
-vec3 lightAttenuation(uint i) {
-  return frame.lights[i].attenuation.xyz;
-}
-float lightRange(uint i) {
-  return frame.lights[i].spotParams.z;
-}
-float shininess(uint i, bool back) {
-  return back ? object.back.params.x : object.front.params.x;
-}
+float materialAlpha(bool back) { return materialDiffuse(back).a; }
+vec3 lightPosition(uint i) { return frame.lights[i].position.xyz; }
+float lightCosCutoff(uint i) { return frame.lights[i].spot.w; }
+vec3 lightSpotDirection(uint i) { return frame.lights[i].spot.xyz; }
+float lightSpotExponent(uint i) { return frame.lights[i].spotParams.x; }
+float lightCosInner(uint i) { return frame.lights[i].spotParams.y; }
+vec3 lightAttenuation(uint i) { return frame.lights[i].attenuation.xyz; }
+float lightRange(uint i) { return frame.lights[i].spotParams.z; }
+float shininess(uint i, bool back) { return back ? object.back.params.x : object.front.params.x; }
 vec3 diffuseProduct(uint i, bool back) {
   return materialDiffuse(back).rgb * frame.lights[i].diffuse.rgb;
 }
