@@ -7,6 +7,8 @@ add_library(facet_oracle STATIC
   src/colour.cpp
   src/transforms.cpp
   src/shading.cpp
+  src/texture_sampling.cpp
+  src/surface_material.cpp
   src/draw_order.cpp
   src/reference_renderer.cpp
   src/ray_caster.cpp

@@ -14,6 +14,10 @@
 //  - depth z_ndc interpolated linearly in screen space, discarded outside [0, 1], test LESS
 //    against a buffer cleared to 1; attributes interpolated perspective-correct;
 //  - Flat / Gouraud / Phong and two-sided lighting as SHADING_MODEL.md and shading.hpp;
+//  - textured surfaces (Material::surface) as "Textured surfaces" there and
+//    surface_material.hpp, with texture coordinates, COLOR_0 and tangents interpolated like
+//    the other attributes and the derivatives for the level of detail taken per pixel
+//    (README.md says where a GPU's quads may differ); MASK discards before the depth test;
 //  - opaque objects first, then translucent ones back to front (draw_order.hpp), blended
 //    src-alpha / one-minus-src-alpha without depth write into a target of the requested format
 //    (8-bit targets are read back quantised, as a GPU blend unit reads them).
@@ -61,6 +65,10 @@ struct ReferenceImage {
   // 1 where another opaque triangle's fragment came within kDepthTieTolerance of the front-most
   // one (coplanar or intersecting surfaces): the GPU's float depth may resolve it either way.
   std::vector<std::uint8_t> nearDepthTie;
+  // 1 where the front-most surface, or a fragment discarded in front of it, is an alpha-MASK
+  // fragment whose base-colour alpha came within kAlphaCutoffTolerance of its alphaCutoff: the
+  // GPU's filtered alpha may fall on the other side of the cut.
+  std::vector<std::uint8_t> nearAlphaCutoff;
 
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
@@ -71,6 +79,8 @@ struct ReferenceImage {
 // In z_ndc. Far above the error of a float depth buffer and float interpolation (about 1e-7),
 // yet a millimetre or so of eye-space depth at typical distances.
 inline constexpr double kDepthTieTolerance = 1e-5;
+// In alpha. A few units of an 8-bit texel: the GPU filters with a handful of sub-texel bits.
+inline constexpr double kAlphaCutoffTolerance = 2.0 / 255.0;
 
 // Renders `scene` at width x height. `methodOverride` replaces every object's method, as
 // RenderSettings::method does. Objects with a null mesh are skipped. A mesh whose normals are

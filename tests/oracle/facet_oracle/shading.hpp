@@ -32,6 +32,19 @@ struct EyeLight {
 // light whose node index is not an object of the scene (validateScene rejects such scenes).
 std::vector<EyeLight> eyeSpaceLights(const facet::Scene& scene);
 
+// The material at one point, in double precision: a facet::Material's constants, or what a
+// surface material (surface_material.hpp) gives at a fragment. `alpha` is the result's alpha.
+struct PointMaterial {
+  glm::dvec3 ambient{0.0};   // k_a
+  glm::dvec3 diffuse{0.0};   // k_d
+  glm::dvec3 specular{0.0};  // k_s
+  glm::dvec3 emission{0.0};  // k_e
+  double shininess = 0.0;    // beta
+  double alpha = 1.0;
+};
+// The material's constants as they are (floats widened exactly); alpha = k_d.a.
+PointMaterial pointMaterial(const facet::Material& m);
+
 // The equation at eye-space point P with normal N (need not be unit; a zero or near-zero normal,
 // dot(N,N) < 1e-12, gives ambient and emission only). Returns rgb clamped to [0, 1] and a = k_d.a.
 // Never returns NaN or Inf, whatever the input (non-finite intermediate values, possible only
@@ -52,6 +65,22 @@ glm::dvec4 shade(const glm::dvec3& P, const glm::dvec3& N, const facet::Material
 constexpr double kMaxUnclamped = 65504.0;
 glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
                           const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient);
+glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& m,
+                          const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient);
+
+// The equation kept in the two parts that Gouraud and Flat carry for a textured surface
+// (SHADING_MODEL.md, "Textured surfaces"): `diffuse` D = k_e + k_a A_scene + every light's
+// att spot (k_a I_a + diffuse k_d I_d), `specular` S = every light's att spot specular k_s I_s.
+// With m.emission = 0 (the contract's k_e = 0 there) D is exactly the ambient and diffuse
+// part. Neither is clamped to [0, 1]; each is bounded to [0, kMaxUnclamped] like
+// shadeUnclamped's colour. The same terms as shadeUnclamped, summed in another order.
+struct SplitLighting {
+  glm::dvec3 diffuse{0.0};   // D
+  glm::dvec3 specular{0.0};  // S
+};
+SplitLighting shadeSplit(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& m,
+                         const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient);
+
 // Each channel clamped to [0, 1] (NaN -> 0).
 glm::dvec4 clampColor(const glm::dvec4& c);
 

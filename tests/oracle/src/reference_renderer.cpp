@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "facet_oracle/surface_material.hpp"
+
 namespace facet::oracle {
 
 namespace {
@@ -26,13 +28,30 @@ struct ClipVertex {
   glm::dvec3 eyeNormal;   // NormalMatrix * vertex normal, not normalised (Phong)
   glm::dvec4 frontColor;  // Gouraud vertex colours: unclamped, or clamped with GouraudClamp::Vertex
   glm::dvec4 backColor;
+  // Surface attributes, for objects with a SurfaceMaterial only (zero otherwise).
+  std::array<glm::dvec2, 2> texCoord{};
+  glm::dvec4 color{1.0};     // COLOR_0
+  glm::dvec4 tangent{0.0};   // upper 3x3 of ModelView * xyz, w kept
+  SplitLighting frontSplit;  // Gouraud's D and S of a textured side (clamped with Vertex)
+  SplitLighting backSplit;
 };
 
+SplitLighting mix(const SplitLighting& a, const SplitLighting& b, double t) {
+  return {a.diffuse + t * (b.diffuse - a.diffuse), a.specular + t * (b.specular - a.specular)};
+}
+
 ClipVertex mix(const ClipVertex& a, const ClipVertex& b, double t) {
-  return {a.clip + t * (b.clip - a.clip), a.eyePosition + t * (b.eyePosition - a.eyePosition),
+  return {a.clip + t * (b.clip - a.clip),
+          a.eyePosition + t * (b.eyePosition - a.eyePosition),
           a.eyeNormal + t * (b.eyeNormal - a.eyeNormal),
           a.frontColor + t * (b.frontColor - a.frontColor),
-          a.backColor + t * (b.backColor - a.backColor)};
+          a.backColor + t * (b.backColor - a.backColor),
+          {a.texCoord[0] + t * (b.texCoord[0] - a.texCoord[0]),
+           a.texCoord[1] + t * (b.texCoord[1] - a.texCoord[1])},
+          a.color + t * (b.color - a.color),
+          a.tangent + t * (b.tangent - a.tangent),
+          mix(a.frontSplit, b.frontSplit, t),
+          mix(a.backSplit, b.backSplit, t)};
 }
 
 // A clip plane: a vertex is inside where dot(coefficients, clip) - offset >= 0.
@@ -92,6 +111,13 @@ bool isTopLeft(const ScreenVertex& a, const ScreenVertex& b) {
   return (dy == 0 && dx > 0) || dy < 0;
 }
 
+SplitLighting clampSplit(const SplitLighting& split) {
+  const auto clamp3 = [](const glm::dvec3& c) {
+    return glm::dvec3(clampColor(glm::dvec4(c, 0.0)));
+  };
+  return {clamp3(split.diffuse), clamp3(split.specular)};
+}
+
 glm::dvec3 normalizedOrZero(const glm::dvec3& v) {
   const double len2 = glm::dot(v, v);
   return (len2 > 0.0 && std::isfinite(len2)) ? v / std::sqrt(len2) : glm::dvec3(0.0);
@@ -123,12 +149,29 @@ struct ObjectDraw {
   bool twoSided = false;
   bool translucent = false;
   facet::CullMode cull = facet::CullMode::None;
+  // The surface materials of the two sides (null for a lecture material); textured when either
+  // is set, and then the mesh's surface attributes that are present (one per position).
+  const facet::SurfaceMaterial* frontSurface = nullptr;
+  const facet::SurfaceMaterial* backSurface = nullptr;
+  bool textured = false;
+  std::array<bool, 2> hasTexCoords{};
+  bool hasColors = false;
+  bool hasTangents = false;
 };
 
 struct TriangleDraw {
   std::int64_t id = 0;
   glm::dvec4 flatFront{0.0};
   glm::dvec4 flatBack{0.0};
+  SplitLighting flatFrontSplit;  // Flat's D and S of a textured side
+  SplitLighting flatBackSplit;
+};
+
+// How the barycentric weights change from one pixel centre to the next (x + 1, y + 1): what
+// the derivatives of the texture coordinates are taken from.
+struct PixelSteps {
+  std::array<double, 3> dx{};
+  std::array<double, 3> dy{};
 };
 
 class Rasterizer {
@@ -165,6 +208,7 @@ class Rasterizer {
     depthTie_.assign(pixels, 0);
     translucentDepth_.assign(pixels, 2.0);  // beyond any depth that passes
     translucentId_.assign(pixels, -1);
+    alphaCutoff_.assign(pixels, 0);
 
     const double gx = 1.0 + 2.0 * kGuardBandPixels / static_cast<double>(width);
     const double gy = 1.0 + 2.0 * kGuardBandPixels / static_cast<double>(height);
@@ -190,6 +234,15 @@ class Rasterizer {
     draw.twoSided = object.twoSided;
     draw.translucent = object.translucent();
     draw.cull = object.cull;
+    draw.frontSurface = object.material.surface.get();
+    draw.backSurface = draw.twoSided ? draw.backMaterial->surface.get() : draw.frontSurface;
+    draw.textured = draw.frontSurface != nullptr || draw.backSurface != nullptr;
+    const std::size_t count = mesh.positions.size();
+    if (draw.textured) {
+      draw.hasTexCoords = {mesh.texcoords0.size() == count, mesh.texcoords1.size() == count};
+      draw.hasColors = mesh.colors.size() == count;
+      draw.hasTangents = mesh.tangents.size() == count;
+    }
 
     const glm::dmat4 modelView = view_ * toDouble(object.model);
     const glm::dmat3 toEyeNormal = normalMatrix(modelView);
@@ -204,6 +257,19 @@ class Rasterizer {
       v.eyePosition = glm::dvec3(eye);
       v.clip = projection_ * eye;
       v.eyeNormal = toEyeNormal * (haveNormals ? toDouble(mesh.normals[i]) : computedNormals[i]);
+      if (draw.textured) {
+        for (std::size_t set = 0; set < 2; ++set) {
+          if (!draw.hasTexCoords[set]) continue;
+          const std::vector<glm::vec2>& uv = set == 0 ? mesh.texcoords0 : mesh.texcoords1;
+          v.texCoord[set] = glm::dvec2(uv[i]);
+        }
+        if (draw.hasColors) v.color = toDouble(mesh.colors[i]);
+        if (draw.hasTangents) {
+          // A direction along the surface, carried like a difference of positions.
+          const glm::dvec4 t = toDouble(mesh.tangents[i]);
+          v.tangent = glm::dvec4(glm::dmat3(modelView) * glm::dvec3(t), t.w);
+        }
+      }
       if (draw.method == facet::ShadingMethod::Gouraud) {
         // The equation at the vertex; clamped there only with the fixed-function option, else
         // per fragment after the interpolation (SHADING_MODEL.md).
@@ -212,8 +278,26 @@ class Rasterizer {
           const glm::dvec4 c = shadeUnclamped(v.eyePosition, n, m, lights_, globalAmbient_);
           return clampAtVertex ? clampColor(c) : c;
         };
-        v.frontColor = vertexColor(v.eyeNormal, *draw.frontMaterial);
-        v.backColor = draw.twoSided ? vertexColor(-v.eyeNormal, *draw.backMaterial) : v.frontColor;
+        // A textured side: D and S, each clamped at the vertex with the fixed-function option.
+        const auto vertexSplit = [&](const glm::dvec3& n, const facet::SurfaceMaterial& m) {
+          SplitLighting split =
+              shadeSplit(v.eyePosition, n, surfaceFactorMaterial(m), lights_, globalAmbient_);
+          if (clampAtVertex) split = clampSplit(split);
+          return split;
+        };
+        if (draw.frontSurface) {
+          v.frontSplit = vertexSplit(v.eyeNormal, *draw.frontSurface);
+        } else {
+          v.frontColor = vertexColor(v.eyeNormal, *draw.frontMaterial);
+        }
+        if (!draw.twoSided) {
+          v.backColor = v.frontColor;
+          v.backSplit = v.frontSplit;
+        } else if (draw.backSurface) {
+          v.backSplit = vertexSplit(-v.eyeNormal, *draw.backSurface);
+        } else {
+          v.backColor = vertexColor(-v.eyeNormal, *draw.backMaterial);
+        }
       }
     }
 
@@ -232,10 +316,21 @@ class Rasterizer {
         const glm::dvec3& e2 = vertices[i2].eyePosition;
         const glm::dvec3 n = flatNormal(e0, e1, e2);
         const glm::dvec3 centroid = (e0 + e1 + e2) / 3.0;
-        triangle.flatFront = shade(centroid, n, *draw.frontMaterial, lights_, globalAmbient_);
-        triangle.flatBack = draw.twoSided
-                                ? shade(centroid, -n, *draw.backMaterial, lights_, globalAmbient_)
-                                : triangle.flatFront;
+        if (draw.frontSurface) {
+          triangle.flatFrontSplit = shadeSplit(
+              centroid, n, surfaceFactorMaterial(*draw.frontSurface), lights_, globalAmbient_);
+        } else {
+          triangle.flatFront = shade(centroid, n, *draw.frontMaterial, lights_, globalAmbient_);
+        }
+        if (!draw.twoSided) {
+          triangle.flatBack = triangle.flatFront;
+          triangle.flatBackSplit = triangle.flatFrontSplit;
+        } else if (draw.backSurface) {
+          triangle.flatBackSplit = shadeSplit(
+              centroid, -n, surfaceFactorMaterial(*draw.backSurface), lights_, globalAmbient_);
+        } else {
+          triangle.flatBack = shade(centroid, -n, *draw.backMaterial, lights_, globalAmbient_);
+        }
       }
       drawTriangle(draw, triangle, vertices[i0], vertices[i1], vertices[i2]);
     }
@@ -268,6 +363,7 @@ class Rasterizer {
     image.nearEdge = neighbourhoodDiffers(image.triangleId);
     image.nearSilhouette = neighbourhoodDiffers(image.objectId);
     image.nearDepthTie = std::move(depthTie_);
+    image.nearAlphaCutoff = std::move(alphaCutoff_);
     return image;
   }
 
@@ -398,6 +494,11 @@ class Rasterizer {
     }
 
     const double invArea = 1.0 / static_cast<double>(area);
+    PixelSteps steps;
+    for (std::size_t k = 0; k < 3; ++k) {
+      steps.dx[k] = static_cast<double>(edges[k].stepX) * invArea;
+      steps.dy[k] = static_cast<double>(edges[k].stepY) * invArea;
+    }
     for (int y = y0; y <= y1; ++y) {
       std::array<std::int64_t, 3> e = {edges[0].value, edges[1].value, edges[2].value};
       for (int x = x0; x <= x1; ++x) {
@@ -413,7 +514,7 @@ class Rasterizer {
               centre[k] = static_cast<double>(atCentre) * invArea;
             }
           }
-          fragment(draw, triangle, front, x, y, s, v, lambda, centre);
+          fragment(draw, triangle, front, x, y, s, v, lambda, centre, steps);
         }
         for (std::size_t k = 0; k < 3; ++k) e[k] += edges[k].stepX;
       }
@@ -423,11 +524,33 @@ class Rasterizer {
 
   void fragment(const ObjectDraw& draw, const TriangleDraw& triangle, bool front, int x, int y,
                 const std::array<ScreenVertex, 3>& s, const std::array<const ClipVertex*, 3>& v,
-                const std::array<double, 3>& lambda, const std::array<double, 3>& centre) {
+                const std::array<double, 3>& lambda, const std::array<double, 3>& centre,
+                const PixelSteps& steps) {
     // Depth is linear in screen space, as Vulkan interpolates z_ndc.
     const double z = lambda[0] * s[0].z + lambda[1] * s[1].z + lambda[2] * s[2].z;
     if (!(z >= 0.0 && z <= 1.0)) return;
     const std::size_t p = pixelIndex(x, y);
+
+    const bool useBack = draw.twoSided && !front;
+    const facet::SurfaceMaterial* surface = useBack ? draw.backSurface : draw.frontSurface;
+    // Perspective-correct weights for the attributes.
+    std::array<double, 3> w = {centre[0] * s[0].invW, centre[1] * s[1].invW, centre[2] * s[2].invW};
+    const double sum = w[0] + w[1] + w[2];
+    for (double& wk : w) wk /= sum;
+    SurfaceCoordinates at;
+    bool nearCutoff = false;
+    if (surface) {
+      at = surfaceCoordinates(draw, s, v, centre, w, steps);
+      if (surface->alphaMode == facet::AlphaMode::Mask) {
+        // The discard comes before the depth test's effects: a discarded fragment is no surface.
+        const double a = surfaceBaseColor(*surface, at).a;
+        nearCutoff =
+            std::abs(a - static_cast<double>(surface->alphaCutoff)) < kAlphaCutoffTolerance;
+        if (nearCutoff && z < depth_[p]) alphaCutoff_[p] = 1;
+        if (!surfaceAlpha(*surface, a)) return;
+      }
+    }
+
     if (!draw.translucent && triangleId_[p] >= 0 && triangleId_[p] != triangle.id) {
       // The flag describes the front-most surface: set by a near miss either way, cleared when a
       // clearly nearer one takes over.
@@ -439,36 +562,36 @@ class Rasterizer {
     }
     if (!(z < depth_[p])) return;
 
-    // Perspective-correct weights for the attributes.
-    std::array<double, 3> w = {centre[0] * s[0].invW, centre[1] * s[1].invW, centre[2] * s[2].invW};
-    const double sum = w[0] + w[1] + w[2];
-    for (double& wk : w) wk /= sum;
-
-    const bool useBack = draw.twoSided && !front;
     glm::dvec4 color;
-    switch (draw.method) {
-      case facet::ShadingMethod::Flat:
-        color = useBack ? triangle.flatBack : triangle.flatFront;
-        break;
-      case facet::ShadingMethod::Gouraud:
-        color = clampColor(
-            useBack ? w[0] * v[0]->backColor + w[1] * v[1]->backColor + w[2] * v[2]->backColor
-                    : w[0] * v[0]->frontColor + w[1] * v[1]->frontColor + w[2] * v[2]->frontColor);
-        break;
-      case facet::ShadingMethod::Phong: {
-        const glm::dvec3 P =
-            w[0] * v[0]->eyePosition + w[1] * v[1]->eyePosition + w[2] * v[2]->eyePosition;
-        const glm::dvec3 N =
-            w[0] * v[0]->eyeNormal + w[1] * v[1]->eyeNormal + w[2] * v[2]->eyeNormal;
-        color = useBack ? shade(P, -N, *draw.backMaterial, lights_, globalAmbient_)
-                        : shade(P, N, *draw.frontMaterial, lights_, globalAmbient_);
-        break;
+    if (surface) {
+      color = surfaceColor(draw, triangle, *surface, useBack, v, w, at);
+    } else {
+      switch (draw.method) {
+        case facet::ShadingMethod::Flat:
+          color = useBack ? triangle.flatBack : triangle.flatFront;
+          break;
+        case facet::ShadingMethod::Gouraud:
+          color = clampColor(
+              useBack
+                  ? w[0] * v[0]->backColor + w[1] * v[1]->backColor + w[2] * v[2]->backColor
+                  : w[0] * v[0]->frontColor + w[1] * v[1]->frontColor + w[2] * v[2]->frontColor);
+          break;
+        case facet::ShadingMethod::Phong: {
+          const glm::dvec3 P =
+              w[0] * v[0]->eyePosition + w[1] * v[1]->eyePosition + w[2] * v[2]->eyePosition;
+          const glm::dvec3 N =
+              w[0] * v[0]->eyeNormal + w[1] * v[1]->eyeNormal + w[2] * v[2]->eyeNormal;
+          color = useBack ? shade(P, -N, *draw.backMaterial, lights_, globalAmbient_)
+                          : shade(P, N, *draw.frontMaterial, lights_, globalAmbient_);
+          break;
+        }
       }
     }
 
     if (!draw.translucent) {
       depth_[p] = z;
       triangleId_[p] = triangle.id;
+      alphaCutoff_[p] = nearCutoff ? 1 : 0;
       store(p, color);
       return;
     }
@@ -484,6 +607,101 @@ class Rasterizer {
                        alpha + dst.a * (1.0 - alpha));
     if (eightBit_) blended = glm::clamp(blended, 0.0, 1.0);
     store(p, blended);
+  }
+
+  // The perspective-correct weights for screen-space barycentrics `b`: b_k / w_k, normalised;
+  // no value where the point lies beyond the triangle's horizon (sum <= 0), which only an
+  // extrapolated point can.
+  static std::optional<std::array<double, 3>> perspectiveWeights(
+      const std::array<double, 3>& b, const std::array<ScreenVertex, 3>& s) {
+    std::array<double, 3> w = {b[0] * s[0].invW, b[1] * s[1].invW, b[2] * s[2].invW};
+    const double sum = w[0] + w[1] + w[2];
+    if (!(sum > 0.0) || !std::isfinite(sum)) return std::nullopt;
+    for (double& wk : w) wk /= sum;
+    return w;
+  }
+
+  // Both texture-coordinate sets and COLOR_0 at the pixel centre, and the sets' derivatives:
+  // the same triangle's perspective-correct coordinates at the centres one pixel right and one
+  // down, minus those here (what a 2 x 2 quad wholly inside the triangle gives the GPU). Where
+  // the point beyond lies past the triangle's horizon, the pixel on the other side is used.
+  SurfaceCoordinates surfaceCoordinates(const ObjectDraw& draw,
+                                        const std::array<ScreenVertex, 3>& s,
+                                        const std::array<const ClipVertex*, 3>& v,
+                                        const std::array<double, 3>& centre,
+                                        const std::array<double, 3>& w,
+                                        const PixelSteps& steps) const {
+    const auto texCoordsAt = [&](const std::array<double, 3>& weights) {
+      std::array<glm::dvec2, 2> uv{};
+      for (std::size_t set = 0; set < 2; ++set) {
+        uv[set] = weights[0] * v[0]->texCoord[set] + weights[1] * v[1]->texCoord[set] +
+                  weights[2] * v[2]->texCoord[set];
+      }
+      return uv;
+    };
+    const auto derivative = [&](const std::array<double, 3>& step,
+                                const std::array<glm::dvec2, 2>& here) {
+      std::array<glm::dvec2, 2> d{};
+      for (const double direction : {1.0, -1.0}) {
+        const std::array<double, 3> b = {centre[0] + direction * step[0],
+                                         centre[1] + direction * step[1],
+                                         centre[2] + direction * step[2]};
+        const std::optional<std::array<double, 3>> weights = perspectiveWeights(b, s);
+        if (!weights) continue;
+        const std::array<glm::dvec2, 2> there = texCoordsAt(*weights);
+        for (std::size_t set = 0; set < 2; ++set) d[set] = direction * (there[set] - here[set]);
+        return d;
+      }
+      return d;
+    };
+
+    SurfaceCoordinates at;
+    at.uv = texCoordsAt(w);
+    at.dUVdx = derivative(steps.dx, at.uv);
+    at.dUVdy = derivative(steps.dy, at.uv);
+    if (draw.hasColors) at.color = w[0] * v[0]->color + w[1] * v[1]->color + w[2] * v[2]->color;
+    return at;
+  }
+
+  // The colour of a textured fragment that MASK keeps (SHADING_MODEL.md, "Textured surfaces").
+  glm::dvec4 surfaceColor(const ObjectDraw& draw, const TriangleDraw& triangle,
+                          const facet::SurfaceMaterial& surface, bool useBack,
+                          const std::array<const ClipVertex*, 3>& v, const std::array<double, 3>& w,
+                          const SurfaceCoordinates& at) const {
+    switch (draw.method) {
+      case facet::ShadingMethod::Flat:
+        return surfaceSplitColor(surface,
+                                 useBack ? triangle.flatBackSplit : triangle.flatFrontSplit, at)
+            .value_or(glm::dvec4(0.0));
+      case facet::ShadingMethod::Gouraud: {
+        const SplitLighting split =
+            useBack
+                ? SplitLighting{w[0] * v[0]->backSplit.diffuse + w[1] * v[1]->backSplit.diffuse +
+                                    w[2] * v[2]->backSplit.diffuse,
+                                w[0] * v[0]->backSplit.specular + w[1] * v[1]->backSplit.specular +
+                                    w[2] * v[2]->backSplit.specular}
+                : SplitLighting{w[0] * v[0]->frontSplit.diffuse + w[1] * v[1]->frontSplit.diffuse +
+                                    w[2] * v[2]->frontSplit.diffuse,
+                                w[0] * v[0]->frontSplit.specular +
+                                    w[1] * v[1]->frontSplit.specular +
+                                    w[2] * v[2]->frontSplit.specular};
+        return surfaceSplitColor(surface, split, at).value_or(glm::dvec4(0.0));
+      }
+      case facet::ShadingMethod::Phong:
+        break;
+    }
+    const glm::dvec3 P =
+        w[0] * v[0]->eyePosition + w[1] * v[1]->eyePosition + w[2] * v[2]->eyePosition;
+    glm::dvec3 N = w[0] * v[0]->eyeNormal + w[1] * v[1]->eyeNormal + w[2] * v[2]->eyeNormal;
+    const PointMaterial material = surfacePhongMaterial(surface, at, surfaceBaseColor(surface, at));
+    if (draw.hasTangents) {
+      if (const std::optional<glm::dvec3> tangentNormal = surfaceTangentNormal(surface, at)) {
+        const glm::dvec4 T = w[0] * v[0]->tangent + w[1] * v[1]->tangent + w[2] * v[2]->tangent;
+        N = perturbNormal(N, T, *tangentNormal);
+      }
+    }
+    // A back face under two-sided lighting: -N of the perturbed normal.
+    return clampColor(shadeUnclamped(P, useBack ? -N : N, material, lights_, globalAmbient_));
   }
 
   void store(std::size_t p, const glm::dvec4& color) {
@@ -511,6 +729,7 @@ class Rasterizer {
   std::vector<std::uint8_t> depthTie_;
   std::vector<double> translucentDepth_;  // nearest translucent fragment, for the id buffers
   std::vector<std::int64_t> translucentId_;
+  std::vector<std::uint8_t> alphaCutoff_;  // ReferenceImage::nearAlphaCutoff
 };
 
 }  // namespace
@@ -558,6 +777,7 @@ ReferenceImage renderReference(const facet::Scene& scene, int width, int height,
         image.nearEdge[i] |= pass.nearEdge[i];
         image.nearSilhouette[i] |= pass.nearSilhouette[i];
         image.nearDepthTie[i] |= pass.nearDepthTie[i];
+        image.nearAlphaCutoff[i] |= pass.nearAlphaCutoff[i];
       }
     }
     const glm::dvec4 mean = sum / static_cast<double>(passes.size());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -103,15 +104,15 @@ std::vector<EyeLight> eyeSpaceLights(const facet::Scene& scene) {
   return out;
 }
 
-glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
-                          const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
-  const glm::dvec3 ka = rgb(m.ambient);
-  const glm::dvec3 kd = rgb(m.diffuse);
-  const glm::dvec3 ks = rgb(m.specular);
-  const double shininess = static_cast<double>(m.shininess);
+namespace {
 
-  glm::dvec3 color = rgb(m.emission) + ka * glm::dvec3(globalAmbient);
-
+// The sum over the lights, handed to `add` term by term: add(factor, ambient, diffuse,
+// specular) for each light, factor = att * spot and each term a product k * I (diffuse and
+// specular already times their cosine factors), or add(1, ambient, 0, 0) for a light at the
+// point. Shared by the combined and the split equation, so that both see the same terms.
+template <typename Add>
+void forEachLightTerm(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& m,
+                      const std::vector<EyeLight>& lights, Add&& add) {
   const double nn = glm::dot(N, N);
   const bool hasNormal = nn >= kZeroNormalSquared;  // false for NaN as well
   const glm::dvec3 n = hasNormal ? N / std::sqrt(nn) : glm::dvec3(0.0);
@@ -120,7 +121,7 @@ glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const facet:
 
   for (const EyeLight& eyeLight : lights) {
     const facet::Light& light = *eyeLight.light;
-    const glm::dvec3 ambientTerm = ka * rgb(light.ambient);
+    const glm::dvec3 ambientTerm = m.ambient * rgb(light.ambient);
     glm::dvec3 L(0.0);
     double att = 1.0;
     double spot = 1.0;
@@ -134,7 +135,7 @@ glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const facet:
       if (!(d >= kLightAtPointDistance)) {
         // L undefined: the light gives its ambient term only, unattenuated (at d = 0 the
         // attenuation 1 / a may be infinite when a = 0), and no cone.
-        color += ambientTerm;
+        add(std::nullopt, ambientTerm, glm::dvec3(0.0), glm::dvec3(0.0));
         continue;
       }
       L = toLight / d;
@@ -149,21 +150,70 @@ glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const facet:
       const glm::dvec3 h = L + V;
       const double hh = glm::dot(h, h);
       if (nl > 0.0 && hh >= kZeroHalfVectorSquared) {
-        specular = powClamped(std::max(glm::dot(n, h / std::sqrt(hh)), 0.0), shininess);
+        specular = powClamped(std::max(glm::dot(n, h / std::sqrt(hh)), 0.0), m.shininess);
       }
     }
-    color +=
-        att * spot *
-        (ambientTerm + diffuse * kd * rgb(light.diffuse) + specular * ks * rgb(light.specular));
+    add(att * spot, ambientTerm, diffuse * m.diffuse * rgb(light.diffuse),
+        specular * m.specular * rgb(light.specular));
   }
+}
 
-  // Alpha is k_d.a; clamping it changes nothing for a validated material and keeps an invalid
-  // one from producing a non-finite or out-of-range value. The colour is bounded (NaN -> 0).
-  const auto bounded = [](double v) {
-    return v > 0.0 ? (v < kMaxUnclamped ? v : kMaxUnclamped) : 0.0;
-  };
-  return {bounded(color.r), bounded(color.g), bounded(color.b),
-          clampChannel(static_cast<double>(m.diffuse.a))};
+// The colour is bounded (NaN -> 0) so that an extreme attenuation stays finite.
+double bounded(double v) {
+  return v > 0.0 ? (v < kMaxUnclamped ? v : kMaxUnclamped) : 0.0;
+}
+
+glm::dvec3 bounded(const glm::dvec3& c) {
+  return {bounded(c.r), bounded(c.g), bounded(c.b)};
+}
+
+}  // namespace
+
+PointMaterial pointMaterial(const facet::Material& m) {
+  return {rgb(m.ambient),
+          rgb(m.diffuse),
+          rgb(m.specular),
+          rgb(m.emission),
+          static_cast<double>(m.shininess),
+          static_cast<double>(m.diffuse.a)};
+}
+
+glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& m,
+                          const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
+  glm::dvec3 color = m.emission + m.ambient * glm::dvec3(globalAmbient);
+  forEachLightTerm(P, N, m, lights,
+                   [&](std::optional<double> factor, const glm::dvec3& ambient,
+                       const glm::dvec3& diffuse, const glm::dvec3& specular) {
+                     if (!factor) {
+                       color += ambient;
+                     } else {
+                       color += *factor * (ambient + diffuse + specular);
+                     }
+                   });
+  // Alpha clamped: that changes nothing for a validated material and keeps an invalid one from
+  // producing a non-finite or out-of-range value.
+  return {bounded(color), clampChannel(m.alpha)};
+}
+
+glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const facet::Material& m,
+                          const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
+  return shadeUnclamped(P, N, pointMaterial(m), lights, globalAmbient);
+}
+
+SplitLighting shadeSplit(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& m,
+                         const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
+  SplitLighting out{m.emission + m.ambient * glm::dvec3(globalAmbient), glm::dvec3(0.0)};
+  forEachLightTerm(P, N, m, lights,
+                   [&](std::optional<double> factor, const glm::dvec3& ambient,
+                       const glm::dvec3& diffuse, const glm::dvec3& specular) {
+                     if (!factor) {
+                       out.diffuse += ambient;
+                     } else {
+                       out.diffuse += *factor * (ambient + diffuse);
+                       out.specular += *factor * specular;
+                     }
+                   });
+  return {bounded(out.diffuse), bounded(out.specular)};
 }
 
 glm::dvec4 clampColor(const glm::dvec4& c) {
