@@ -162,12 +162,12 @@ TEST_P(SurfaceTest, MaskDiscardsBelowTheCutoff) {
   Scene scene = planeScene(texturedPlane(4), s);
   scene.background = {0.1f, 0.3f, 0.1f, 1.0f};
   const Image image = renderAndCompare(scene, 128, 128, GetParam());
-  // The holes show the background.
+  // The holes show the background (0.1, 0.3, 0.1), stored as 25 or 26, 76 or 77.
   int background = 0;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
       const Rgba8 p = pixel(image, x, y);
-      background += p.r == 26 && p.g == 77 && p.b == 26 ? 1 : 0;
+      background += std::abs(p.r - 26) <= 1 && std::abs(p.g - 77) <= 1 && std::abs(p.b - 26) <= 1;
     }
   EXPECT_GT(background, image.width * image.height / 4);
 }
@@ -239,7 +239,8 @@ TEST_F(PhongSurfaceTest, OcclusionDarkensOnlyTheAmbient) {
 
 TEST_F(PhongSurfaceTest, TextureTransformAndSecondTexcoordSet) {
   auto s = dielectric();
-  TextureBinding b = bind(checker(8, 8, 2), TextureFilter::Nearest);
+  // Linear: a nearest texel boundary inside a triangle may fall either side in float.
+  TextureBinding b = bind(checker(8, 8, 2), TextureFilter::Linear);
   b.texCoord = 1;
   b.transform.offset = {0.25f, 0.1f};
   b.transform.rotation = 0.4f;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace facet::test {
 namespace {
@@ -13,6 +14,25 @@ double expectedChannel(const oracle::ReferenceImage& ref, std::size_t pixelIndex
                        OutputFormat format) {
   if (format == OutputFormat::Rgba32F) return ref.color[pixelIndex][c];
   return ref.rgba8[pixelIndex * 4 + static_cast<std::size_t>(c)] / 255.0;
+}
+
+// The pixels compared with the edge tolerance: next to a triangle edge or silhouette, and within
+// one pixel of a masked fragment whose alpha lay at its cut-off (the device's filtered alpha may
+// fall on the other side: the mask's outline is a coverage edge like any other).
+std::vector<std::uint8_t> edgeMask(const oracle::ReferenceImage& ref) {
+  std::vector<std::uint8_t> mask = ref.nearEdge;
+  if (ref.nearAlphaCutoff.size() != mask.size()) return mask;
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x) {
+      if (!ref.nearAlphaCutoff[ref.index(x, y)]) continue;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx;
+          const int ny = y + dy;
+          if (nx >= 0 && ny >= 0 && nx < ref.width && ny < ref.height) mask[ref.index(nx, ny)] = 1;
+        }
+    }
+  return mask;
 }
 
 }  // namespace
@@ -30,6 +50,7 @@ Comparison compare(const Image& actual, const oracle::ReferenceImage& expected,
                    const Tolerance& tolerance) {
   Comparison result;
   double sum = 0.0;
+  const std::vector<std::uint8_t> edges = edgeMask(expected);
   for (int y = 0; y < actual.height; ++y) {
     for (int x = 0; x < actual.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * actual.width + x;
@@ -40,7 +61,7 @@ Comparison compare(const Image& actual, const oracle::ReferenceImage& expected,
             255.0;
         diff = std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(diff, d);
       }
-      if (expected.nearEdge[i]) {
+      if (edges[i]) {
         ++result.edgePixels;
         if (diff > tolerance.edgeMax) ++result.edgeOverMax;
       } else {
@@ -69,6 +90,7 @@ std::string writeFailureImages(const std::string& name, const Image& actual,
                                const oracle::ReferenceImage& expected) {
   const std::filesystem::path dir = "test-failures";
   std::filesystem::create_directories(dir);
+  const std::vector<std::uint8_t> edges = edgeMask(expected);
   Image expectedImage;
   expectedImage.width = actual.width;
   expectedImage.height = actual.height;
@@ -98,7 +120,7 @@ std::string writeFailureImages(const std::string& name, const Image& actual,
     // Diff: grey level = 16x the difference; red where an interior pixel exceeds 2/255, blue
     // tint on pixels next to edges.
     const auto level = static_cast<std::uint8_t>(std::min(255.0, diff * 16.0));
-    const bool edge = expected.nearEdge[i] != 0;
+    const bool edge = edges[i] != 0;
     diffImage.bytes[i * 4 + 0] = (!edge && diff > 2.0) ? 255 : level;
     diffImage.bytes[i * 4 + 1] = (!edge && diff > 2.0) ? 0 : level;
     diffImage.bytes[i * 4 + 2] = edge ? std::max<std::uint8_t>(level, 64) : level;

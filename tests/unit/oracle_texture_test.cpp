@@ -264,13 +264,13 @@ TEST(OracleTexture, TextureTransformIsOffsetRotationScaleOnAPoint) {
   t.offset = {0.5f, 0.25f};
   t.rotation = static_cast<float>(std::numbers::pi / 2.0);
   t.scale = {2.0f, 3.0f};
-  // S: (1, 1) -> (2, 3); R, rows (cos, -sin), (sin, cos) at 90 degrees: (-3, 2); T: (-2.5, 2.25).
+  // S: (1, 1) -> (2, 3); R, rows (cos, sin), (-sin, cos) at 90 degrees: (3, -2); T: (3.5, -1.75).
   const glm::dvec2 uv = transformTexCoord(t, {1.0, 1.0});
-  EXPECT_NEAR(uv.x, -2.5, 1e-6);
-  EXPECT_NEAR(uv.y, 2.25, 1e-6);
+  EXPECT_NEAR(uv.x, 3.5, 1e-6);
+  EXPECT_NEAR(uv.y, -1.75, 1e-6);
   const glm::dvec2 d = transformTexCoordDerivative(t, {1.0, 0.0});  // no offset
   EXPECT_NEAR(d.x, 0.0, 1e-6);
-  EXPECT_NEAR(d.y, 2.0, 1e-6);
+  EXPECT_NEAR(d.y, -2.0, 1e-6);
   // The engine's own matrix for the same transform agrees (two independent derivations).
   glm::vec3 row0, row1;
   t.rows(row0, row1);

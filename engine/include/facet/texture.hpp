@@ -43,8 +43,8 @@ struct TextureSampler {
   TextureFilter mipFilter = TextureFilter::Linear;
 };
 
-// KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * (u, v, 1), as the extension
-// writes it (rotation counter-clockwise in UV space, radians).
+// KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * (u, v, 1), R's rows (cos, sin)
+// and (-sin, cos): counter-clockwise in glTF's v-down UV space, radians (texture.cpp says why).
 struct TextureTransform {
   glm::vec2 offset{0.0f, 0.0f};
   float rotation = 0.0f;

@@ -13,6 +13,8 @@ namespace {
 // Texel coordinates are clamped to this before they become integers: far beyond any image
 // (2^24 texels, with 2^16 periods of repeat either side) and far inside int64.
 constexpr double kMaxTexelCoordinate = 1e12;
+// VkPhysicalDeviceLimits::subTexelPrecisionBits of lavapipe (the Vulkan minimum is 4).
+constexpr double kSubTexelSteps = 256.0;
 
 std::int64_t texelFloor(double coordinate) {
   if (std::isnan(coordinate)) return 0;
@@ -107,7 +109,8 @@ glm::dvec2 transformTexCoordDerivative(const facet::TextureTransform& transform,
   const double c = std::cos(static_cast<double>(transform.rotation));
   const double s = std::sin(static_cast<double>(transform.rotation));
   const glm::dvec2 scaled = duv * glm::dvec2(transform.scale);
-  return {c * scaled.x - s * scaled.y, s * scaled.x + c * scaled.y};
+  // R's rows (cos, sin) and (-sin, cos): counter-clockwise in glTF's v-down UV space.
+  return {c * scaled.x + s * scaled.y, -s * scaled.x + c * scaled.y};
 }
 
 glm::dvec2 transformTexCoord(const facet::TextureTransform& transform, const glm::dvec2& uv) {
@@ -181,8 +184,12 @@ glm::dvec4 filterLevel(const MipLevel& level, const facet::TextureSampler& sampl
   const double vs = v - 0.5;
   const std::int64_t i0 = texelFloor(us);
   const std::int64_t j0 = texelFloor(vs);
-  const double alpha = std::clamp(us - static_cast<double>(i0), 0.0, 1.0);
-  const double beta = std::clamp(vs - static_cast<double>(j0), 0.0, 1.0);
+  // The weights are quantised to 2^subTexelPrecisionBits steps, as Vulkan allows (lavapipe
+  // reports 8 bits and uses them): with a sharp highlight driven by a filtered roughness, the
+  // difference to exact weights is visible.
+  const auto quantise = [](double f) { return std::round(f * kSubTexelSteps) / kSubTexelSteps; };
+  const double alpha = quantise(std::clamp(us - static_cast<double>(i0), 0.0, 1.0));
+  const double beta = quantise(std::clamp(vs - static_cast<double>(j0), 0.0, 1.0));
   const int x0 = wrapIndex(sampler.wrapU, i0, level.width);
   const int x1 = wrapIndex(sampler.wrapU, i0 + 1, level.width);
   const int y0 = wrapIndex(sampler.wrapV, j0, level.height);
