@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -183,6 +184,24 @@ int run(int argc, char** argv) {
     if (const auto problem = facet::specialFileProblem(*options.scene, "scene or glTF file"))
       throw facet::InputError(*options.scene, "file", *options.scene, *problem);
   }
+  facet::RendererOptions rendererOptions;
+  rendererOptions.device = options.device;
+  rendererOptions.validation = options.validation;
+  rendererOptions.printDevice = !options.quiet;
+  // Counted here rather than by the renderer, so that what the layer reports while the device
+  // and the instance are destroyed (a leak, a misuse at teardown) fails the run too: the image
+  // is written only after the renderer is gone and nothing was reported.
+  auto validationMessages = std::make_shared<std::atomic<unsigned long long>>(0);
+  rendererOptions.onValidationMessage = [validationMessages](const std::string& message) {
+    validationMessages->fetch_add(1);
+    std::fprintf(stderr, "facet: validation: %s\n", message.c_str());
+  };
+  // For a glTF the device starts while the model loads (its textures decode meanwhile); bad
+  // input is still what is reported, the renderer only asked for once the model is good.
+  std::optional<std::future<facet::Renderer>> starting;
+  if (options.scene && facet::isGltfPath(*options.scene))
+    starting = std::async(std::launch::async,
+                          [rendererOptions] { return facet::Renderer(rendererOptions); });
   if (options.scene && facet::isGltfPath(*options.scene)) {
     facet::GltfModel model = facet::loadGltf(*options.scene, options.gltf);
     if (!options.quiet) {
@@ -245,22 +264,10 @@ int run(int argc, char** argv) {
   // EXR, JPEG, TIFF: the image module loads while the device starts (PNG needs none).
   if (facet::writeNeedsImageModule(output, settings.format)) facet::preloadImageIo();
 
-  facet::RendererOptions rendererOptions;
-  rendererOptions.device = options.device;
-  rendererOptions.validation = options.validation;
-  rendererOptions.printDevice = !options.quiet;
-  // Counted here rather than by the renderer, so that what the layer reports while the device
-  // and the instance are destroyed (a leak, a misuse at teardown) fails the run too: the image
-  // is written only after the renderer is gone and nothing was reported.
-  auto validationMessages = std::make_shared<std::atomic<unsigned long long>>(0);
-  rendererOptions.onValidationMessage = [validationMessages](const std::string& message) {
-    validationMessages->fetch_add(1);
-    std::fprintf(stderr, "facet: validation: %s\n", message.c_str());
-  };
   facet::Image image;
   facet::FrameStats stats;
   {
-    facet::Renderer renderer(rendererOptions);
+    facet::Renderer renderer = starting ? starting->get() : facet::Renderer(rendererOptions);
     image = renderer.render(scene, settings);
     stats = renderer.lastFrameStats();
   }
