@@ -23,6 +23,7 @@
 #include "facet/scene_writer.hpp"
 #include "facet/strict_json.hpp"
 #include "frame_clock.hpp"
+#include "gltf_replay.hpp"
 #include "script.hpp"
 
 namespace {
@@ -61,6 +62,13 @@ exit status: 0 closed normally, 1 Vulkan/device failure or a validation message,
 The title bar shows: method | what the mouse moves | selected light and its attachment |
 selected object | median ms per frame over the last second, frames per second | triangles |
 tessellation level.
+
+Screenshots (s, or a script's `screenshot NAME`) write NAME.png and beside it NAME.json, the
+frame as a scene file: `facet NAME.json -s WxH` draws it again. For a glTF model given directly
+the .json places the model by its path ("models") with the frame's camera, lights, method and
+placement; add `--allow-root MODEL_FOLDER` when the model lies outside the output folder (a
+note says so). Where the scene format cannot describe the frame (b or t switched, one object of
+several moved), a note says why and no .json is written (docs/VIEWER.md).
 
 )";
 
@@ -156,9 +164,16 @@ struct Window {
   GLFWwindow* handle = nullptr;
 };
 
+// A glTF model given directly, as loaded: what its screenshots' scene files refer to.
+struct GltfSource {
+  facet::GltfModel model;
+  std::filesystem::path file;  // absolute
+};
+
 // Everything the window's callbacks and the script change between frames.
 struct Viewer {
   facet::view::Controls controls;
+  const GltfSource* gltf = nullptr;
   GLFWwindow* window = nullptr;
   facet::Presenter* presenter = nullptr;
   std::filesystem::path outputDir;
@@ -370,12 +385,44 @@ std::string withThousands(std::uint64_t value) {
   return text;
 }
 
+// A glTF model's frame is written as a scene file that places the model (gltf_replay.hpp); where
+// the format cannot say what the frame shows, no scene file is left beside the image.
+void writeGltfReplay(const Viewer& viewer, const std::filesystem::path& png,
+                     const std::filesystem::path& json, const facet::Scene& drawn) {
+  const facet::view::GltfReplay replay = facet::view::describeGltfFrame(
+      viewer.gltf->model, viewer.gltf->file, drawn, viewer.outputDir);
+  if (!replay.problems.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(json, ignored);  // an older one would describe another picture
+    if (viewer.quiet) return;
+    std::string why;
+    for (const std::string& problem : replay.problems) why += (why.empty() ? "" : "; ") + problem;
+    std::fprintf(stderr,
+                 "facet_view: %s: no scene file beside it: the scene format cannot describe this "
+                 "frame (%s)\n",
+                 png.c_str(), why.c_str());
+    return;
+  }
+  facet::writeSceneFile(json, replay.scene, replay.models);
+  if (replay.allowRoot && !viewer.quiet)
+    std::fprintf(stderr,
+                 "facet_view: note: %s refers to the model outside the output folder: replay it "
+                 "with `facet %s --allow-root %s`\n",
+                 json.c_str(), json.c_str(), replay.allowRoot->c_str());
+}
+
 void writeScreenshot(const Viewer& viewer, const std::string& name, const facet::Image& image,
                      const facet::Scene& drawn) {
   const std::filesystem::path png = viewer.outputDir / (name + ".png");
+  const std::filesystem::path json = viewer.outputDir / (name + ".json");
   facet::writeImage(png, image);
+  if (viewer.gltf) {
+    writeGltfReplay(viewer, png, json, drawn);
+    if (!viewer.quiet) std::printf("%s\n", std::filesystem::absolute(png).string().c_str());
+    return;
+  }
   try {
-    facet::writeSceneFile(viewer.outputDir / (name + ".json"), drawn);
+    facet::writeSceneFile(json, drawn);
   } catch (const facet::InputError& e) {
     if (std::string(e.what()).find("cannot be written into a scene file") == std::string::npos)
       throw;
@@ -389,6 +436,7 @@ int run(int argc, char** argv) {
   const Options options = parse(argc, argv);
   // Bad input is reported before anything opens a window.
   facet::Scene scene;
+  std::optional<GltfSource> gltf;
   // A FIFO or a device given as the input would block or never end: refused before opening.
   if (options.scene) {
     if (const auto problem = facet::specialFileProblem(*options.scene, "scene or glTF file"))
@@ -398,7 +446,8 @@ int run(int argc, char** argv) {
     facet::GltfModel model = facet::loadGltf(*options.scene, {});
     for (const std::string& warning : model.warnings)
       std::fprintf(stderr, "facet_view: note: %s\n", warning.c_str());
-    scene = std::move(model.scene);
+    scene = model.scene;  // the meshes are shared
+    gltf = GltfSource{std::move(model), std::filesystem::absolute(*options.scene)};
   } else {
     scene = options.scene ? facet::loadSceneFile(*options.scene) : facet::defaultScene();
   }
@@ -444,6 +493,7 @@ int run(int argc, char** argv) {
   facet::Renderer renderer(rendererOptions);
 
   Viewer viewer{facet::view::Controls(std::move(scene))};
+  viewer.gltf = gltf ? &*gltf : nullptr;
   viewer.window = window.handle;
   viewer.outputDir = options.outputDir;
   viewer.quiet = options.quiet;

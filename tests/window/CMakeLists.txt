@@ -2,8 +2,8 @@
 # with the headless renderer and the CPU reference. Each run starts an X server of its own
 # (xvfb.sh, the display number chosen by the server); RESOURCE_LOCK only keeps the window tests
 # from competing with each other for the two cores.
-# The controls and the script parser, without a window.
-add_executable(facet_view_unit_tests controls_test.cpp)
+# The controls, the script parser and a glTF screenshot's scene file, without a window.
+add_executable(facet_view_unit_tests controls_test.cpp gltf_replay_test.cpp)
 target_link_libraries(facet_view_unit_tests PRIVATE facet_view_core facet_warnings GTest::gtest
                                                     GTest::gtest_main)
 gtest_discover_tests(facet_view_unit_tests DISCOVERY_TIMEOUT 60)
@@ -23,8 +23,9 @@ target_link_libraries(facet_window_tests PRIVATE facet::engine facet_oracle face
 target_compile_definitions(facet_window_tests PRIVATE
   FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FACET_VIEW_BINARY="$<TARGET_FILE:facet_view>"
+  FACET_CLI="$<TARGET_FILE:facet>"
   FACET_XVFB_SH="${xvfb_sh}")
-add_dependencies(facet_window_tests facet_view)
+add_dependencies(facet_window_tests facet_view facet)
 gtest_discover_tests(facet_window_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS window RESOURCE_LOCK xvfb TIMEOUT 120)
 

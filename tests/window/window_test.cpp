@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 
 #include "facet/scene_loader.hpp"
 #include "gpu_test.hpp"
+#include "tiny_model.hpp"
 
 namespace facet::test {
 namespace {
@@ -35,24 +37,36 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
+std::filesystem::path runFolder() {
+  return std::filesystem::current_path() / "window-runs" / currentTestName();
+}
+
+// Runs `command` (stderr into stdout); returns its exit status and appends its output.
+int runCommand(const std::string& command, std::string& output) {
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return -1;
+  char buffer[4096];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, got);
+  const int status = ::pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 // Runs facet_view in a fresh X server of its own with `script`; `extra` are more arguments.
-ViewerRun runViewer(const std::string& script, const std::string& extra = "") {
+// `prepare` may put files into the run's (fresh) folder first.
+ViewerRun runViewer(const std::string& script, const std::string& extra = "",
+                    const std::function<void(const std::filesystem::path&)>& prepare = {}) {
   ViewerRun run;
-  run.dir = std::filesystem::current_path() / "window-runs" / currentTestName();
+  run.dir = runFolder();
   std::filesystem::remove_all(run.dir);
   std::filesystem::create_directories(run.dir);
+  if (prepare) prepare(run.dir);
   const std::filesystem::path scriptPath = run.dir / "script.txt";
   std::ofstream(scriptPath) << script;
   const std::string command = quoted(FACET_XVFB_SH) + " " + quoted(FACET_VIEW_BINARY) +
                               " --validation --script " + quoted(scriptPath.string()) +
-                              " --output-dir " + quoted(run.dir.string()) + " " + extra + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, got);
-  const int status = ::pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+                              " --output-dir " + quoted(run.dir.string()) + " " + extra;
+  run.exitCode = runCommand(command, run.output);
   return run;
 }
 
@@ -346,6 +360,73 @@ TEST_F(WindowTest, ResizeAndMinimiseRecreateTheSwapchainWithoutAMessage) {
   // One swapchain at the start and one per size; frames were skipped while minimised.
   EXPECT_GE(countBefore(run.output, " swapchain(s) created"), 3) << run.output;
   EXPECT_GE(countBefore(run.output, " skipped while minimised"), 4) << run.output;
+}
+
+// A glTF model given directly: each screenshot's scene file places the model by its path, with
+// the frame's camera, lights, method and placement; `facet` on that file draws the screenshot
+// again, byte for byte. A switch a "models" entry cannot state leaves no scene file.
+TEST_F(WindowTest, AGltfModelsScreenshotReplaysWithFacet) {
+  const std::filesystem::path model = runFolder() / "tiny.glb";
+  const ViewerRun run = runViewer(
+      "wait 1\nscreenshot start\n"
+      "key g\ndrag -30 12\n"          // Gouraud, the camera orbits
+      "key m\ndrag 40 -20\n"          // the headlight swings round the target
+      "key a\n"                       // ... and rides on the ball from now on
+      "key m\ndrag 25 0\npan 6 -4\n"  // the ball (the whole model) turns and moves
+      "key ]\nscreenshot changed\n"   // its shininess doubled
+      "key t\nscreenshot two_sided\n",
+      "--size 96x80 " + quoted(model.string()),
+      [&](const std::filesystem::path&) { writeTinyModel(model); });
+  expectCleanRun(run);
+  for (const std::string name : {"start", "changed"}) {
+    SCOPED_TRACE(name);
+    const std::filesystem::path replayed = run.dir / (name + "-replayed.png");
+    std::string output;
+    ASSERT_EQ(runCommand(quoted(FACET_CLI) + " -q --validation " +
+                             quoted((run.dir / (name + ".json")).string()) + " -s 96x80 -o " +
+                             quoted(replayed.string()),
+                         output),
+              0)
+        << output;
+    const Image shot = readImage(run.dir / (name + ".png"));
+    EXPECT_EQ(differingPixels(shot, readImage(replayed)), 0u)
+        << "facet draws the scene file otherwise than the window drew the model";
+    std::size_t lit = 0;
+    for (int y = 0; y < shot.height; ++y)
+      for (int x = 0; x < shot.width; ++x) lit += pixel(shot, x, y).r > 40 ? 1 : 0;
+    EXPECT_GT(lit, 500u) << "the ball is in the picture";
+  }
+  EXPECT_GT(differingPixels(readImage(run.dir / "start.png"), readImage(run.dir / "changed.png")),
+            500u);
+  EXPECT_TRUE(std::filesystem::exists(run.dir / "two_sided.png"));
+  EXPECT_FALSE(std::filesystem::exists(run.dir / "two_sided.json"));
+  EXPECT_NE(run.output.find("two_sided.png: no scene file beside it"), std::string::npos)
+      << run.output;
+}
+
+// A model outside the output folder is referred to with "..", which a scene file allows only
+// with the model's folder as an allowed root; the viewer says how to replay it.
+TEST_F(WindowTest, AGltfModelOutsideTheOutputFolderReplaysWithAnAllowedRoot) {
+  const std::string box = FACET_SOURCE_DIR "/tests/data/gltf/sample-models/Box";
+  const ViewerRun run =
+      runViewer("key f\ndrag 20 10\nscreenshot shot\n", "--size 80x64 " + quoted(box + "/Box.glb"));
+  expectCleanRun(run);
+  const std::string json = (run.dir / "shot.json").string();
+  EXPECT_NE(run.output.find("--allow-root " + std::filesystem::weakly_canonical(box).string()),
+            std::string::npos)
+      << run.output;
+  const std::string png = (run.dir / "replayed.png").string();
+  std::string output;
+  EXPECT_EQ(
+      runCommand(quoted(FACET_CLI) + " -q " + quoted(json) + " -s 80x64 -o " + quoted(png), output),
+      2)
+      << output;
+  ASSERT_EQ(runCommand(quoted(FACET_CLI) + " -q --validation " + quoted(json) +
+                           " -s 80x64 --allow-root " + quoted(box) + " -o " + quoted(png),
+                       output),
+            0)
+      << output;
+  EXPECT_EQ(differingPixels(readImage(run.dir / "shot.png"), readImage(png)), 0u);
 }
 
 }  // namespace

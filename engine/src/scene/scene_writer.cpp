@@ -27,6 +27,13 @@ Json vec4(const glm::vec4& v) {
   return Json::array({number(v.x), number(v.y), number(v.z), number(v.w)});
 }
 
+Json matrix(const glm::mat4& m) {
+  Json out = Json::array();
+  for (int column = 0; column < 4; ++column)
+    for (int row = 0; row < 4; ++row) out.push_back(number(m[column][row]));
+  return out;
+}
+
 Json material(const Material& m) {
   Json out = Json::object();
   out["ambient"] = vec4(m.ambient);
@@ -77,21 +84,18 @@ Json object(const Object& o, std::size_t index) {
   out["cull"] = toString(o.cull);
   out["two_sided"] = o.twoSided;
   if (o.twoSided && o.backMaterial) out["back_material"] = material(*o.backMaterial);
-  Json matrix = Json::array();
-  for (int column = 0; column < 4; ++column)
-    for (int row = 0; row < 4; ++row) matrix.push_back(number(o.model[column][row]));
-  out["matrix"] = std::move(matrix);
+  out["matrix"] = matrix(o.model);
   return out;
 }
 
-Json light(const Light& l) {
+Json light(const Light& l, const std::string& modelNode) {
   Json out = Json::object();
   out["type"] = l.directional() ? "directional" : l.spot() ? "spot" : "point";
   if (l.directional())
     out["direction"] = vec3(glm::vec3(l.position));
   else
     out["position"] = vec3(glm::vec3(l.position) / l.position.w);
-  switch (l.attachment) {
+  switch (modelNode.empty() ? l.attachment : LightAttachment::Node) {
     case LightAttachment::World:
       out["attach"] = "world";
       break;
@@ -99,7 +103,7 @@ Json light(const Light& l) {
       out["attach"] = "camera";
       break;
     case LightAttachment::Node:
-      out["attach"] = Json{{"node", l.node}};
+      out["attach"] = modelNode.empty() ? Json{{"node", l.node}} : Json{{"node", modelNode}};
       break;
   }
   out["ambient"] = vec4(l.ambient);
@@ -114,9 +118,29 @@ Json light(const Light& l) {
   return out;
 }
 
+Json model(const SceneModel& m) {
+  Json out = Json::object();
+  if (!m.name.empty()) out["name"] = m.name;
+  out["file"] = m.file;
+  if (m.matrix != glm::mat4(1.0f)) out["matrix"] = matrix(m.matrix);
+  if (m.method) out["method"] = toString(*m.method);
+  if (!m.overrideMaterials.empty()) {
+    Json overrides = Json::object();
+    for (const auto& [name, replacement] : m.overrideMaterials)
+      overrides[name] = material(replacement);
+    out["override_materials"] = std::move(overrides);
+  }
+  out["lights"] = m.lights;
+  return out;
+}
+
 }  // namespace
 
 std::string sceneToJson(const Scene& scene) {
+  return sceneToJson(scene, SceneModels{});
+}
+
+std::string sceneToJson(const Scene& scene, const SceneModels& models) {
   Json out = Json::object();
   out["method"] = toString(scene.method);
   if (scene.samples != 1) out["samples"] = scene.samples;
@@ -140,14 +164,26 @@ std::string sceneToJson(const Scene& scene) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     objects.push_back(object(scene.objects[i], i));
   out["objects"] = std::move(objects);
+  if (!models.models.empty()) {
+    Json entries = Json::array();
+    for (const SceneModel& m : models.models) entries.push_back(model(m));
+    out["models"] = std::move(entries);
+  }
   Json lights = Json::array();
-  for (const Light& l : scene.lights) lights.push_back(light(l));
+  for (std::size_t i = 0; i < scene.lights.size(); ++i)
+    lights.push_back(
+        light(scene.lights[i], i < models.lightNodes.size() ? models.lightNodes[i] : ""));
   out["lights"] = std::move(lights);
   return out.dump(2) + "\n";
 }
 
 void writeSceneFile(const std::filesystem::path& path, const Scene& scene) {
-  const std::string text = sceneToJson(scene);
+  writeSceneFile(path, scene, SceneModels{});
+}
+
+void writeSceneFile(const std::filesystem::path& path, const Scene& scene,
+                    const SceneModels& models) {
+  const std::string text = sceneToJson(scene, models);
   const std::filesystem::path temporary =
       path.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path.filename().string());
   {
