@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "command_line.hpp"
 #include "facet/auto_method.hpp"
@@ -45,6 +46,7 @@ options:
                          --tolerance (docs/STUDY.md), printed per object
       --tolerance E      for --method auto: the error allowed, p99 in 1/255 (default 4)
   -f, --format FORMAT    rgba8 (default, no gamma) | srgb8 | float (use with .exr)
+      --background R,G,B[,A]  the background colour, each in [0, 1] (default: the scene's)
       --samples 1|4      samples per pixel: 4 is multisampling, smoother edges (default: the
                          scene file's "samples", else 1)
   -d, --device SEL       Vulkan device by index or name substring (default: $FACET_DEVICE,
@@ -74,6 +76,7 @@ struct Options {
   bool autoMethod = false;
   std::optional<double> tolerance;
   std::optional<int> samples;
+  std::optional<glm::vec4> background;
   std::optional<facet::OutputFormat> format;  // default: sRGB for glTF input, else rgba8
   std::string device;
   bool validation = false;
@@ -110,6 +113,24 @@ Options parse(int argc, char** argv) {
       const double tolerance = parseNumber(arg, text);
       if (!(tolerance > 0.0)) badFlag(arg, text, "expected a positive number (p99 error in 1/255)");
       options.tolerance = tolerance;
+    } else if (arg == "--background") {
+      const std::string text = value();
+      // R,G,B or R,G,B,A, each in [0, 1].
+      std::vector<std::string> parts(1);
+      for (char c : text) {
+        if (c == ',')
+          parts.emplace_back();
+        else
+          parts.back().push_back(c);
+      }
+      if (parts.size() != 3 && parts.size() != 4) badFlag(arg, text, "expected R,G,B or R,G,B,A");
+      glm::vec4 colour(0.0f, 0.0f, 0.0f, 1.0f);
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        const double c = parseNumber(arg, parts[k]);
+        if (!(c >= 0.0 && c <= 1.0)) badFlag(arg, text, "each component must be in [0, 1]");
+        colour[static_cast<glm::length_t>(k)] = static_cast<float>(c);
+      }
+      options.background = colour;
     } else if (arg == "--samples") {
       const std::string text = value();
       options.samples = static_cast<int>(parseInteger(arg, text, 1, 4));
@@ -229,6 +250,7 @@ int run(int argc, char** argv) {
   settings.format = options.format.value_or(gltfInput ? facet::OutputFormat::Rgba8Srgb
                                                       : facet::OutputFormat::Rgba8);
   settings.samples = options.samples.value_or(scene.samples);
+  if (options.background) scene.background = *options.background;
   if (options.autoMethod) {
     const double tolerance = options.tolerance.value_or(4.0);
     const auto choices =

@@ -23,6 +23,8 @@ facet_cli_test(ZeroSize 2 "width = 0" --size 0x10)
 facet_cli_test(UnknownOption 2 "--frobnicate" --frobnicate)
 facet_cli_test(UnwritableOutput 2 "/nonexistent-dir/x\\.png" -s 16x16 -o /nonexistent-dir/x.png)
 facet_cli_test(UnknownDevice 1 "no device name contains" --device "no such gpu")
+facet_cli_test(BackgroundNeedsThreeOrFourComponents 2 "--background = 1,0: expected R,G,B or R,G,B,A" --background 1,0)
+facet_cli_test(BackgroundComponentsAreInZeroToOne 2 "each component must be in \\[0, 1\\]" --background 1,0,2)
 facet_cli_test(MultisampledRender 0 "cli-msaa\\.png" --validation -s 64x64 --samples 4
                -o ${CMAKE_CURRENT_BINARY_DIR}/cli-msaa.png ${PROJECT_SOURCE_DIR}/scenes/lecture_sphere.json)
 facet_cli_test(BadSamples 2 "--samples = 2: expected 1 or 4" --samples 2)
