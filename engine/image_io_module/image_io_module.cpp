@@ -1,7 +1,9 @@
 // libfacet_image_io.so: image encode and decode through OpenImageIO, loaded by the engine at
 // run time (engine/src/image_io.cpp). Only this module links OpenImageIO.
 #include <algorithm>
+#include <cstdint>
 #include <exception>
+#include <memory>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -13,6 +15,8 @@ namespace {
 using facet::Image;
 using facet::OutputFormat;
 using facet::image_module::EncodeRequest;
+using facet::image_module::MemoryImage;
+using facet::image_module::MemoryImageHeader;
 using facet::image_module::Status;
 
 Status encode(const EncodeRequest& request, std::vector<unsigned char>& encoded,
@@ -89,7 +93,117 @@ Status decode(const char* path, Image& image, std::string& error) {
   }
 }
 
-const facet::image_module::Table kTable{facet::image_module::kVersion, &encode, &decode};
+// The reader of `image.format` alone, reading from `proxy`, opened (its header read). Alpha is
+// kept as stored: OpenImageIO would otherwise premultiply a PNG's alpha, and glTF's is straight.
+std::unique_ptr<OIIO::ImageInput> openMemory(const MemoryImage& image,
+                                             OIIO::Filesystem::IOMemReader& proxy,
+                                             OIIO::ImageSpec& spec, Status& status,
+                                             std::string& error) {
+  const std::string name = std::string("texture.") + (image.format ? image.format : "");
+  // The proxy goes in the configuration too: open() takes it from there (without it there, it
+  // would look for a file of that name).
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  OIIO::Filesystem::IOProxy* pointer = &proxy;
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &pointer);
+  auto in = OIIO::ImageInput::create(name, false, &config, &proxy);
+  if (!in) {
+    error = OIIO::geterror();
+    status = Status::CannotRead;
+    return nullptr;
+  }
+  if (!in->supports("ioproxy")) {
+    error = std::string("the ") + in->format_name() + " reader cannot read from memory";
+    status = Status::CannotRead;
+    return nullptr;
+  }
+  if (!in->open(name, spec, config)) {
+    error = in->geterror();
+    if (error.empty()) error = OIIO::geterror();
+    status = Status::CannotRead;
+    return nullptr;
+  }
+  return in;
+}
+
+int bitsOf(const OIIO::ImageSpec& spec) {
+  return static_cast<int>(spec.format.size()) * 8;
+}
+
+Status probeMemory(const MemoryImage& image, MemoryImageHeader& header, std::string& error) {
+  try {
+    OIIO::Filesystem::IOMemReader proxy(image.bytes, image.size);
+    OIIO::ImageSpec spec;
+    Status status = Status::Ok;
+    auto in = openMemory(image, proxy, spec, status, error);
+    if (!in) return status;
+    header.width = spec.width;
+    header.height = spec.height;
+    header.channels = spec.nchannels;
+    header.bitsPerChannel = bitsOf(spec);
+    in->close();
+    return Status::Ok;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return Status::CannotRead;
+  }
+}
+
+Status decodeMemory(const MemoryImage& image, const MemoryImageHeader& expected,
+                    std::vector<unsigned char>& rgba, std::string& error) {
+  try {
+    OIIO::Filesystem::IOMemReader proxy(image.bytes, image.size);
+    OIIO::ImageSpec spec;
+    Status status = Status::Ok;
+    auto in = openMemory(image, proxy, spec, status, error);
+    if (!in) return status;
+    if (spec.width != expected.width || spec.height != expected.height ||
+        spec.nchannels != expected.channels || spec.nchannels < 1 || spec.depth != 1) {
+      error = "the header read differently the second time";
+      return Status::DecodeFailed;
+    }
+    const int channels = std::min(spec.nchannels, 4);
+    const std::size_t texels = static_cast<std::size_t>(spec.width) * spec.height;
+    std::vector<unsigned char> stored(texels * static_cast<std::size_t>(channels));
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, stored.data())) {
+      error = in->geterror();
+      if (error.empty()) error = "the pixels could not be decoded";
+      return Status::DecodeFailed;
+    }
+    in->close();
+    rgba.resize(texels * 4);
+    for (std::size_t i = 0; i < texels; ++i) {
+      const unsigned char* s = stored.data() + i * static_cast<std::size_t>(channels);
+      unsigned char* d = rgba.data() + i * 4;
+      switch (channels) {
+        case 1:  // grey
+          d[0] = d[1] = d[2] = s[0];
+          d[3] = 255;
+          break;
+        case 2:  // grey and alpha
+          d[0] = d[1] = d[2] = s[0];
+          d[3] = s[1];
+          break;
+        case 3:
+          d[0] = s[0];
+          d[1] = s[1];
+          d[2] = s[2];
+          d[3] = 255;
+          break;
+        default:
+          std::copy(s, s + 4, d);
+          break;
+      }
+    }
+    return Status::Ok;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return Status::DecodeFailed;
+  }
+}
+
+const facet::image_module::Table kTable{facet::image_module::kVersion, &encode, &decode,
+                                        &probeMemory, &decodeMemory};
 
 }  // namespace
 

@@ -355,4 +355,137 @@ Image readImage(const std::filesystem::path& path) {
   return image;
 }
 
+// ---- Texture images ---------------------------------------------------------------------------
+
+namespace {
+
+bool startsWith(const std::uint8_t* bytes, std::size_t size, std::initializer_list<int> prefix,
+                std::size_t at = 0) {
+  if (size < at + prefix.size()) return false;
+  std::size_t i = at;
+  for (int b : prefix)
+    if (bytes[i++] != static_cast<std::uint8_t>(b)) return false;
+  return true;
+}
+
+// OpenImageIO's messages may run over several lines; a message here is one.
+std::string oneLine(std::string text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  for (std::size_t i = 0; (i = text.find('\n', i)) != std::string::npos;) text.replace(i, 1, "; ");
+  return text.empty() ? "no reason given" : text;
+}
+
+const char* moduleFormat(EncodedImageType type) {
+  return type == EncodedImageType::Png ? "png" : "jpg";
+}
+
+EncodedImageHeader headerOf(const std::uint8_t* bytes, std::size_t size,
+                            image_module::MemoryImage& memory) {
+  EncodedImageHeader header;
+  header.type = encodedImageType(bytes, size);
+  if (header.type != EncodedImageType::Png && header.type != EncodedImageType::Jpeg) {
+    if (header.type == EncodedImageType::Unknown)
+      throw TextureDecodeError("not an image: the bytes are neither PNG nor JPEG");
+    throw TextureDecodeError(std::string("a ") + toString(header.type) +
+                             " image: only PNG and JPEG textures are read");
+  }
+  memory.bytes = bytes;
+  memory.size = size;
+  memory.format = moduleFormat(header.type);
+  image_module::MemoryImageHeader read;
+  std::string error;
+  if (imageModule().probeMemory(memory, read, error) != image_module::Status::Ok)
+    throw TextureDecodeError(
+        std::string("the ") + toString(header.type) +
+        " header cannot be read (truncated or corrupt data): " + oneLine(error));
+  header.width = read.width;
+  header.height = read.height;
+  header.channels = read.channels;
+  header.bitsPerChannel = read.bitsPerChannel;
+  return header;
+}
+
+}  // namespace
+
+EncodedImageType encodedImageType(const std::uint8_t* bytes, std::size_t size) {
+  if (startsWith(bytes, size, {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a}))
+    return EncodedImageType::Png;
+  if (startsWith(bytes, size, {0xff, 0xd8, 0xff})) return EncodedImageType::Jpeg;
+  if (startsWith(bytes, size, {0xab, 'K', 'T', 'X', ' ', '2', '0', 0xbb, 0x0d, 0x0a, 0x1a, 0x0a}))
+    return EncodedImageType::Ktx2;
+  if (startsWith(bytes, size, {'R', 'I', 'F', 'F'}) &&
+      startsWith(bytes, size, {'W', 'E', 'B', 'P'}, 8))
+    return EncodedImageType::Webp;
+  if (startsWith(bytes, size, {'G', 'I', 'F', '8'})) return EncodedImageType::Gif;
+  if (startsWith(bytes, size, {'B', 'M'})) return EncodedImageType::Bmp;
+  return EncodedImageType::Unknown;
+}
+
+const char* toString(EncodedImageType type) {
+  switch (type) {
+    case EncodedImageType::Png:
+      return "PNG";
+    case EncodedImageType::Jpeg:
+      return "JPEG";
+    case EncodedImageType::Ktx2:
+      return "KTX2";
+    case EncodedImageType::Webp:
+      return "WebP";
+    case EncodedImageType::Gif:
+      return "GIF";
+    case EncodedImageType::Bmp:
+      return "BMP";
+    case EncodedImageType::Unknown:
+      break;
+  }
+  return "unknown";
+}
+
+EncodedImageHeader readImageHeader(const std::uint8_t* bytes, std::size_t size) {
+  image_module::MemoryImage memory;
+  return headerOf(bytes, size, memory);
+}
+
+std::optional<std::string> textureSizeProblem(const EncodedImageHeader& header,
+                                              const TextureLimits& limits) {
+  const std::string size = std::to_string(header.width) + " x " + std::to_string(header.height);
+  if (header.width <= 0 || header.height <= 0)
+    return size + " texels: an image needs at least one texel";
+  if (header.width > limits.maxSide || header.height > limits.maxSide)
+    return size + " texels: over the limit of " + std::to_string(limits.maxSide) + " a side";
+  const std::uint64_t texels =
+      static_cast<std::uint64_t>(header.width) * static_cast<std::uint64_t>(header.height);
+  if (texels > limits.maxTexels)
+    return size + " texels: over the limit of " + std::to_string(limits.maxTexels) +
+           " texels an image";
+  if (header.channels < 1 || header.channels > 4)
+    return std::to_string(header.channels) + " channels: expected 1 to 4";
+  return std::nullopt;
+}
+
+TextureImage decodeTexture(const std::uint8_t* bytes, std::size_t size, std::string name,
+                           const TextureLimits& limits) {
+  image_module::MemoryImage memory;
+  const EncodedImageHeader header = headerOf(bytes, size, memory);
+  if (const auto problem = textureSizeProblem(header, limits)) throw TextureDecodeError(*problem);
+  image_module::MemoryImageHeader expected;
+  expected.width = header.width;
+  expected.height = header.height;
+  expected.channels = header.channels;
+  expected.bitsPerChannel = header.bitsPerChannel;
+  TextureImage image;
+  image.name = std::move(name);
+  image.width = header.width;
+  image.height = header.height;
+  std::string error;
+  if (imageModule().decodeMemory(memory, expected, image.rgba, error) != image_module::Status::Ok)
+    throw TextureDecodeError(std::string("the ") + toString(header.type) +
+                             " data cannot be decoded (truncated or corrupt): " + oneLine(error));
+  if (image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
+    throw TextureDecodeError("the decoder returned " + std::to_string(image.rgba.size()) +
+                             " bytes for " + std::to_string(image.width) + " x " +
+                             std::to_string(image.height) + " texels");
+  return image;
+}
+
 }  // namespace facet

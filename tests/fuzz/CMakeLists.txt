@@ -6,12 +6,33 @@ if(FACET_FUZZ)
   set(engine ${PROJECT_SOURCE_DIR}/engine)
   file(GLOB loader_sources CONFIGURE_DEPENDS
     ${engine}/src/scene/*.cpp ${engine}/src/geometry/*.cpp ${engine}/src/gltf/*.cpp)
-  list(APPEND loader_sources ${engine}/src/errors.cpp ${engine}/src/limits.cpp)
+  # glTF textures are decoded through the image module (image_io.cpp, which also holds the
+  # engine's PNG writer and reader), as in the engine.
+  list(APPEND loader_sources ${engine}/src/errors.cpp ${engine}/src/limits.cpp
+       ${engine}/src/image_io.cpp ${engine}/src/png_io.cpp)
+  find_package(PkgConfig REQUIRED)
+  find_package(PNG REQUIRED)
+  find_package(Threads REQUIRED)
+  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
   set(fuzz_flags -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
   add_library(facet_loaders STATIC ${loader_sources})
   target_include_directories(facet_loaders PUBLIC ${engine}/include PRIVATE ${engine}/src)
-  target_link_libraries(facet_loaders PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(facet_loaders PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json
+                        PUBLIC PNG::PNG PkgConfig::LIBDEFLATE Threads::Threads ${CMAKE_DL_LIBS})
   target_compile_options(facet_loaders PRIVATE ${fuzz_flags})
+
+  # The image module itself (OpenImageIO), loaded at run time from where it is built; not
+  # instrumented (OpenImageIO and its codecs are not), but every input reaches it through the
+  # loader's header checks and limits.
+  add_library(facet_image_io MODULE ${engine}/image_io_module/image_io_module.cpp)
+  target_include_directories(facet_image_io PRIVATE ${engine}/include ${engine}/src)
+  target_link_libraries(facet_image_io PRIVATE PkgConfig::OIIO)
+  set_target_properties(facet_image_io PROPERTIES CXX_VISIBILITY_PRESET hidden
+                        VISIBILITY_INLINES_HIDDEN ON)
+  set_property(SOURCE ${engine}/src/image_io.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               "FACET_IMAGE_MODULE_BUILD_PATH=\"$<TARGET_FILE:facet_image_io>\"")
+  add_dependencies(facet_loaders facet_image_io)
 
   add_executable(facet_loader_fuzzer loader_fuzzer.cpp)
   target_link_libraries(facet_loader_fuzzer PRIVATE facet_loaders facet_warnings)

@@ -15,6 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.limits.maxVertices = 1u << 20;
   options.limits.maxTriangles = 1u << 20;
   options.limits.maxObjects = 4096;
+  // Textures are decoded (PNG, JPEG through the image module); a header may claim anything.
+  options.limits.maxTextureSide = 4096;
+  options.limits.maxTextureTexels = 1u << 20;
+  options.limits.maxTotalTexels = 4u << 20;
   options.missingNormals = size % 2 ? facet::GltfNormals::Smooth : facet::GltfNormals::Flat;
   options.lightFalloff = size % 3 ? facet::LightFalloff::Lecture : facet::LightFalloff::Gltf;
   try {

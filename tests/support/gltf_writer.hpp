@@ -3,6 +3,8 @@
 // and can build the scene it should load as independently.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -41,6 +43,79 @@ struct GltfTrs {
            glm::scale(glm::mat4(1.0f), scale);
   }
 };
+
+// Base64 (RFC 4648, with padding), for data URIs.
+inline std::string base64(const std::string& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const auto byte = [&](std::size_t k) {
+      return k < bytes.size() ? static_cast<unsigned char>(bytes[k]) : 0u;
+    };
+    const unsigned n = byte(i) << 16 | byte(i + 1) << 8 | byte(i + 2);
+    out += table[(n >> 18) & 63];
+    out += table[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? table[n & 63] : '=';
+  }
+  return out;
+}
+
+// A PNG of width x height texels of `channels` samples each (1 grey, 2 grey + alpha, 3 RGB,
+// 4 RGBA), `bits` 8 or 16 a sample, row by row from the top, stored without compression
+// (deflate's stored blocks), so that a test states every byte of the image it embeds. The
+// header's width and height may be given apart from the data (`headerWidth`, `headerHeight`) to
+// make a file whose header lies.
+inline std::string pngBytes(int width, int height, int channels, int bits,
+                            const std::vector<std::uint16_t>& samples, long long headerWidth = -1,
+                            long long headerHeight = -1) {
+  auto crc = [](const std::string& bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (unsigned char b : bytes) {
+      c ^= b;
+      for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xffffffffu;
+  };
+  auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16),
+                       static_cast<char>(v >> 8), static_cast<char>(v)};
+  };
+  auto chunk = [&](const std::string& type, const std::string& data) {
+    return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc(type + data));
+  };
+  const char colourType[] = {0, 0, 4, 2, 6};
+  std::string header = be32(static_cast<std::uint32_t>(headerWidth >= 0 ? headerWidth : width)) +
+                       be32(static_cast<std::uint32_t>(headerHeight >= 0 ? headerHeight : height));
+  header += {static_cast<char>(bits), colourType[channels], 0, 0, 0};
+  std::string raw;
+  std::size_t next = 0;
+  for (int y = 0; y < height; ++y) {
+    raw += '\0';  // filter: none
+    for (int x = 0; x < width * channels; ++x) {
+      const std::uint16_t v = next < samples.size() ? samples[next] : 0;
+      ++next;
+      if (bits == 16) raw += static_cast<char>(v >> 8);
+      raw += static_cast<char>(v & 0xff);
+    }
+  }
+  std::string zlib = "\x78\x01";
+  for (std::size_t at = 0; at == 0 || at < raw.size(); at += 65535) {
+    const std::size_t n = std::min<std::size_t>(65535, raw.size() - at);
+    zlib += static_cast<char>(at + n >= raw.size() ? 1 : 0);
+    zlib += {static_cast<char>(n & 0xff), static_cast<char>(n >> 8), static_cast<char>(~n & 0xff),
+             static_cast<char>((~n >> 8) & 0xff)};
+    zlib += raw.substr(at, n);
+  }
+  std::uint32_t a = 1, b = 0;
+  for (unsigned char c : raw) {
+    a = (a + c) % 65521;
+    b = (b + a) % 65521;
+  }
+  zlib += be32(b << 16 | a);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", header) + chunk("IDAT", zlib) +
+         chunk("IEND", "");
+}
 
 class GltfWriter {
  public:

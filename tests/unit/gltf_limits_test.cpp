@@ -8,6 +8,7 @@
 #include <string>
 
 #include "../../engine/src/gltf/load_work.hpp"
+#include "../support/gltf_writer.hpp"
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
 #include "facet/strict_json.hpp"
@@ -70,12 +71,12 @@ struct Load {
   std::size_t objects = 0;
 };
 
-Load load(const std::string& text) {
+Load load(const std::string& text, const GltfOptions& options = {}) {
   Load result;
   try {
     const GltfModel model =
         gltf::parseGltfCounted(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(),
-                               "t.gltf", {}, {}, &result.work);
+                               "t.gltf", {}, options, &result.work);
     result.objects = model.scene.objects.size();
   } catch (const InputError& e) {
     result.error = e.what();
@@ -172,6 +173,61 @@ TEST(JsonDocument, NestingPastTheLimitIsThrownForTheCallerToWord) {
   EXPECT_EQ(parseJsonDocument("[[1, 2]]", "t.json", 2, &values).dump(), "[[1,2]]");
   EXPECT_EQ(values, 4u);
   EXPECT_THROW(parseJsonDocument("[1] // no comments", "t.json", 2), nlohmann::json::parse_error);
+}
+
+// ---- Textures: checked on their headers, before any pixel is decoded --------------------------
+
+// The triangle with TEXCOORD_0 (all zeros: an accessor without a buffer view), its material's
+// base colour from image 0 and its emission from image 1, both PNGs of w x h texels.
+std::string texturedTriangle(int w, int h) {
+  const std::string png = test::pngBytes(w, h, 4, 8, std::vector<std::uint16_t>(w * h * 4, 7));
+  const std::string uri = "data:image/png;base64," + test::base64(png);
+  return R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "material": 0}]}],
+    "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}},
+                   "emissiveTexture": {"index": 1}}],
+    "textures": [{"source": 0}, {"source": 1}],
+    "images": [{"uri": ")" +
+         uri + R"("}, {"uri": ")" + uri + R"("}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                  {"componentType": 5126, "count": 3, "type": "VEC2"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "buffers": [{"byteLength": 36, "uri": ")" +
+         kTriangleUri + "\"}]}";
+}
+
+std::string imageField(int w, int h, int image) {
+  const std::size_t bytes =
+      test::pngBytes(w, h, 4, 8, std::vector<std::uint16_t>(w * h * 4, 7)).size();
+  return "t.gltf: images[" + std::to_string(image) + "].uri = \"data:image/png;base64,...\" (" +
+         std::to_string(bytes) + " bytes): ";
+}
+
+TEST(GltfTextureLimits, EachImageIsCheckedOnItsHeader) {
+  EXPECT_EQ(load(texturedTriangle(3, 2)).error, "");
+  GltfOptions options;
+  options.limits.maxTextureSide = 2;
+  EXPECT_EQ(load(texturedTriangle(3, 2), options).error,
+            imageField(3, 2, 0) +
+                "3 x 2 texels: over the limit of 2 a side (textures[0].source of "
+                "materials[0].pbrMetallicRoughness.baseColorTexture)");
+  options = {};
+  options.limits.maxTextureTexels = 5;
+  EXPECT_EQ(load(texturedTriangle(3, 2), options).error,
+            imageField(3, 2, 0) +
+                "3 x 2 texels: over the limit of 5 texels an image (textures[0].source of "
+                "materials[0].pbrMetallicRoughness.baseColorTexture)");
+}
+
+TEST(GltfTextureLimits, TheModelsImagesTogetherHaveABudget) {
+  GltfOptions options;
+  options.limits.maxTotalTexels = 12;
+  EXPECT_EQ(load(texturedTriangle(3, 2), options).error, "");  // 6 + 6
+  options.limits.maxTotalTexels = 11;
+  EXPECT_EQ(load(texturedTriangle(3, 2), options).error,
+            imageField(3, 2, 1) +
+                "the model's textures exceed the limit of 11 texels in all (textures[1].source of "
+                "materials[0].emissiveTexture)");
 }
 
 }  // namespace

@@ -11,8 +11,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../support/gltf_writer.hpp"
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
+#include "facet/mesh.hpp"
 #include "facet/scene_loader.hpp"
 
 namespace facet {
@@ -307,7 +309,9 @@ TEST(JsonLimits, UnsupportedRequiredExtensionsAreRefused) {
   document["extensionsRequired"] = {"KHR_draco_mesh_compression"};
   EXPECT_EQ(errorOf(document),
             "t.gltf: extensionsRequired[0] = \"KHR_draco_mesh_compression\": a required "
-            "extension that Facet does not implement");
+            "extension that Facet does not implement (Draco-compressed meshes)");
+  document["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_texture_transform"};
+  EXPECT_EQ(errorOf(document), "(no error)");
 }
 
 // ---- Accessors and primitives ---------------------------------------------------------------
@@ -343,13 +347,30 @@ TEST(Accessors, IndicesOutOfRangeAreRefused) {
             "(meshes[0].primitives[0].indices)");
 }
 
-TEST(Primitives, PointsAndLinesAreRefused) {
+TEST(Primitives, PointsAndLinesAreSkippedWithAWarning) {
+  Json document = triangleDocument(embedded());
+  Json& primitives = document["meshes"][0]["primitives"];
+  for (int mode : {0, 1, 2, 3})
+    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"mode", mode}});
+  const GltfModel model = parseText(document.dump());
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_EQ(model.scene.objects[0].name, "tri");
+  const auto warned = [&](const std::string& text) {
+    return std::find(model.warnings.begin(), model.warnings.end(), text) != model.warnings.end();
+  };
+  EXPECT_TRUE(
+      warned("t.gltf: meshes[0].primitives[1].mode = 0 (POINTS): skipped: Facet draws "
+             "triangles only"));
+  EXPECT_TRUE(
+      warned("t.gltf: meshes[0].primitives[2].mode = 1 (LINES): skipped: Facet draws "
+             "triangles only"));
+  EXPECT_TRUE(
+      warned("t.gltf: meshes[0].primitives[4].mode = 3 (LINE_STRIP): skipped: Facet "
+             "draws triangles only"));
+  // Nothing drawable left is still an error.
   EXPECT_EQ(errorOf(triangleDocument(embedded(), 1)),
-            "t.gltf: meshes[0].primitives[0].mode = 1 (LINES): points and lines are not drawn: "
-            "Facet renders triangles only");
-  EXPECT_EQ(errorOf(triangleDocument(embedded(), 0)),
-            "t.gltf: meshes[0].primitives[0].mode = 0 (POINTS): points and lines are not drawn: "
-            "Facet renders triangles only");
+            "t.gltf: scenes[0] = (unnamed): the scene has no triangles to draw (no node with a "
+            "triangle mesh)");
 }
 
 TEST(Primitives, StripsAndFansBecomeCounterClockwiseTriangles) {
@@ -609,6 +630,730 @@ TEST(SceneFileModels, BadReferencesNameTheField) {
   EXPECT_EQ(messageOf([] { parseScene(R"({"models": [{"file": "x.gltf"}]})", "mem.json"); }),
             "mem.json: models[0].file = \"x.gltf\": models are loaded only from a scene file "
             "(loadSceneFile)");
+}
+
+// ---- Textured documents ------------------------------------------------------------------------
+
+std::string floatBytes(std::initializer_list<float> values) {
+  std::string out;
+  for (float v : values) out.append(reinterpret_cast<const char*>(&v), sizeof v);
+  return out;
+}
+
+template <typename T>
+std::string valueBytes(std::initializer_list<T> values) {
+  std::string out;
+  for (T v : values) out.append(reinterpret_cast<const char*>(&v), sizeof v);
+  return out;
+}
+
+// A glTF under construction whose one buffer is `blob`, embedded as a data URI by text().
+struct Document {
+  Json json;
+  std::string blob;
+
+  int view(const std::string& bytes) {
+    while (blob.size() % 4) blob += '\0';
+    json["bufferViews"].push_back(
+        {{"buffer", 0}, {"byteOffset", blob.size()}, {"byteLength", bytes.size()}});
+    blob += bytes;
+    return static_cast<int>(json["bufferViews"].size()) - 1;
+  }
+  int accessor(const std::string& bytes, int componentType, std::size_t count, const char* type,
+               bool normalized = false) {
+    Json a = {{"bufferView", view(bytes)},
+              {"componentType", componentType},
+              {"count", count},
+              {"type", type}};
+    if (normalized) a["normalized"] = true;
+    json["accessors"].push_back(a);
+    return static_cast<int>(json["accessors"].size()) - 1;
+  }
+  Json& primitive() { return json["meshes"][0]["primitives"][0]; }
+  Json& material() { return json["materials"][0]; }
+  std::string text() {
+    Json copy = json;
+    copy["buffers"] = {{{"byteLength", blob.size()},
+                        {"uri", "data:application/octet-stream;base64," + base64(blob)}}};
+    return copy.dump();
+  }
+};
+
+// 2 x 2 RGBA: red, green / blue, white.
+std::string pngTexture() {
+  return test::pngBytes(2, 2, 4, 8,
+                        {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255});
+}
+
+std::string pngUri(const std::string& png = pngTexture()) {
+  return "data:image/png;base64," + base64(png);
+}
+
+// A unit quad in z = 0 facing +Z, the image upright on it: (0, 1) top-left has uv (0, 0),
+// (1, 0) bottom-right uv (1, 1). Material 0 has a base-colour texture of image 0 (a PNG).
+Document texturedQuad(bool withTexcoords = true, bool withNormals = true) {
+  Document d;
+  d.json = Json::parse(R"({
+    "asset": {"version": "2.0"},
+    "scenes": [{"nodes": [0]}],
+    "nodes": [{"name": "quad", "mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {}, "material": 0}]}],
+    "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
+                   "baseColorFactor": [0.5, 1, 1, 1], "metallicFactor": 0}}],
+    "textures": [{"source": 0}],
+    "accessors": [], "bufferViews": []})");
+  d.json["images"] = {{{"uri", pngUri()}}};
+  Json& attributes = d.primitive()["attributes"];
+  attributes["POSITION"] =
+      d.accessor(floatBytes({0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0}), 5126, 4, "VEC3");
+  if (withNormals)
+    attributes["NORMAL"] =
+        d.accessor(floatBytes({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}), 5126, 4, "VEC3");
+  if (withTexcoords)
+    attributes["TEXCOORD_0"] = d.accessor(floatBytes({0, 0, 0, 1, 1, 1, 1, 0}), 5126, 4, "VEC2");
+  d.primitive()["indices"] =
+      d.accessor(valueBytes<std::uint16_t>({0, 1, 2, 0, 2, 3}), 5123, 6, "SCALAR");
+  return d;
+}
+
+bool hasWarning(const GltfModel& model, const std::string& text) {
+  return std::find(model.warnings.begin(), model.warnings.end(), text) != model.warnings.end();
+}
+
+std::string warningsOf(const GltfModel& model) {
+  std::string all;
+  for (const std::string& w : model.warnings) all += w + "\n";
+  return all;
+}
+
+const std::string kUsedBy =
+    " (textures[0].source of materials[0].pbrMetallicRoughness.baseColorTexture)";
+
+TEST(Textures, ABaseColorTextureIsDecodedAndBoundWithGltfsDefaults) {
+  Document d = texturedQuad();
+  const GltfModel model = parseText(d.text());
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  const Object& o = model.scene.objects[0];
+  ASSERT_TRUE(o.material.surface);
+  const SurfaceMaterial& s = *o.material.surface;
+  ASSERT_TRUE(s.baseColor);
+  EXPECT_FALSE(s.metallicRoughness || s.normal || s.occlusion || s.emissive);
+  const TextureBinding& b = *s.baseColor;
+  ASSERT_TRUE(b.image);
+  EXPECT_EQ(b.image->name, "images[0]");
+  EXPECT_EQ(b.image->width, 2);
+  EXPECT_EQ(b.image->height, 2);
+  EXPECT_EQ(b.image->rgba, std::vector<std::uint8_t>({255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255,
+                                                      255, 255, 255, 255, 255}));
+  // No sampler: REPEAT, LINEAR magnification, LINEAR_MIPMAP_LINEAR minification.
+  EXPECT_EQ(b.sampler.wrapU, TextureWrap::Repeat);
+  EXPECT_EQ(b.sampler.wrapV, TextureWrap::Repeat);
+  EXPECT_EQ(b.sampler.magFilter, TextureFilter::Linear);
+  EXPECT_EQ(b.sampler.minFilter, TextureFilter::Linear);
+  EXPECT_TRUE(b.sampler.mipmaps);
+  EXPECT_EQ(b.sampler.mipFilter, TextureFilter::Linear);
+  EXPECT_EQ(b.texCoord, 0);
+  EXPECT_TRUE(b.transform.identity());
+  EXPECT_EQ(s.baseColorFactor, glm::vec4(0.5f, 1, 1, 1));
+  // The lecture's fields from the factors alone.
+  EXPECT_EQ(o.material.diffuse, glm::vec4(0.5f, 1, 1, 1));
+  EXPECT_EQ(o.mesh->texcoords0, std::vector<glm::vec2>({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));
+  EXPECT_TRUE(o.mesh->colors.empty());
+  for (const std::string& w : model.warnings)
+    EXPECT_EQ(w.find("not supported"), std::string::npos) << w;
+}
+
+TEST(Textures, SamplersMapEveryGltfValue) {
+  struct MinFilter {
+    int min;
+    TextureFilter filter;
+    bool mipmaps;
+    TextureFilter mip;
+  };
+  const MinFilter cases[] = {{9728, TextureFilter::Nearest, false, TextureFilter::Linear},
+                             {9729, TextureFilter::Linear, false, TextureFilter::Linear},
+                             {9984, TextureFilter::Nearest, true, TextureFilter::Nearest},
+                             {9985, TextureFilter::Linear, true, TextureFilter::Nearest},
+                             {9986, TextureFilter::Nearest, true, TextureFilter::Linear},
+                             {9987, TextureFilter::Linear, true, TextureFilter::Linear}};
+  for (const MinFilter& c : cases) {
+    Document d = texturedQuad();
+    d.json["samplers"] = {
+        {{"magFilter", 9728}, {"minFilter", c.min}, {"wrapS", 33071}, {"wrapT", 33648}}};
+    d.json["textures"][0]["sampler"] = 0;
+    const TextureSampler s =
+        parseText(d.text()).scene.objects[0].material.surface->baseColor->sampler;
+    EXPECT_EQ(s.magFilter, TextureFilter::Nearest);
+    EXPECT_EQ(s.minFilter, c.filter) << c.min;
+    EXPECT_EQ(s.mipmaps, c.mipmaps) << c.min;
+    if (c.mipmaps) {
+      EXPECT_EQ(s.mipFilter, c.mip) << c.min;
+    }
+    EXPECT_EQ(s.wrapU, TextureWrap::ClampToEdge);
+    EXPECT_EQ(s.wrapV, TextureWrap::MirroredRepeat);
+  }
+  Document d = texturedQuad();
+  d.json["samplers"] = {{{"wrapS", 7}}};
+  d.json["textures"][0]["sampler"] = 0;
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: samplers[0].wrapS = 7: expected 10497 (REPEAT), 33071 (CLAMP_TO_EDGE) or "
+            "33648 (MIRRORED_REPEAT)");
+  d.json["samplers"] = {{{"minFilter", 9990}}};
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: samplers[0].minFilter = 9990: expected 9728, 9729 or 9984 to 9987 (NEAREST, "
+            "LINEAR, *_MIPMAP_*)");
+  d.json["textures"][0]["sampler"] = 3;
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: textures[0].sampler = 3: no such sampler (the file has 1)");
+}
+
+TEST(Textures, EveryTextureInfoIsMappedWithItsScaleStrengthAndTransform) {
+  Document d = texturedQuad();
+  Json& attributes = d.primitive()["attributes"];
+  attributes["TEXCOORD_1"] = d.accessor(floatBytes({0, 0, 0, 2, 2, 2, 2, 0}), 5126, 4, "VEC2");
+  d.json["textures"].push_back({{"source", 0}});
+  Json& m = d.material();
+  m["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 1}, {"texCoord", 1}};
+  m["normalTexture"] = {{"index", 0}, {"scale", 0.5}};
+  m["occlusionTexture"] = {{"index", 1}, {"strength", 0.25}};
+  m["emissiveTexture"] = {
+      {"index", 0},
+      {"extensions",
+       {{"KHR_texture_transform",
+         {{"offset", {0.5, 0}}, {"rotation", 0.25}, {"scale", {2, 3}}, {"texCoord", 1}}}}}};
+  m["emissiveFactor"] = {0.8, 0.8, 0.8};
+  m["extensions"] = {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2}}}};
+  const GltfModel model = parseText(d.text());
+  const Object& o = model.scene.objects[0];
+  const SurfaceMaterial& s = *o.material.surface;
+  ASSERT_TRUE(s.baseColor && s.metallicRoughness && s.normal && s.occlusion && s.emissive);
+  EXPECT_EQ(s.metallicRoughness->texCoord, 1);
+  EXPECT_FLOAT_EQ(s.normalScale, 0.5f);
+  EXPECT_FLOAT_EQ(s.occlusionStrength, 0.25f);
+  EXPECT_EQ(s.emissive->texCoord, 1);  // the transform's texCoord overrides the textureInfo's
+  EXPECT_EQ(s.emissive->transform.offset, glm::vec2(0.5f, 0));
+  EXPECT_FLOAT_EQ(s.emissive->transform.rotation, 0.25f);
+  EXPECT_EQ(s.emissive->transform.scale, glm::vec2(2, 3));
+  // One image, decoded once, shared by every binding of it.
+  EXPECT_EQ(s.baseColor->image, s.emissive->image);
+  EXPECT_EQ(s.baseColor->image, s.occlusion->image);
+  // Emission 0.8 x 2 is clamped to 1, with a warning, in both places.
+  EXPECT_EQ(s.emissiveFactor, glm::vec3(1));
+  EXPECT_EQ(o.material.emission, glm::vec4(1));
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: materials[0]: emission over 1 is clamped to 1 (the "
+                         "lecture's colours are in [0, 1])"));
+  EXPECT_EQ(o.mesh->texcoords1.size(), o.mesh->positions.size());
+  // A normal map without TANGENT: tangents are generated.
+  EXPECT_EQ(o.mesh->tangents.size(), o.mesh->positions.size());
+}
+
+TEST(Textures, ATextureWhoseSetIsMissingOrPastOneIsDroppedWithAWarning) {
+  Document d = texturedQuad();
+  d.material()["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
+  GltfModel model = parseText(d.text());
+  EXPECT_FALSE(model.scene.objects[0].material.surface);  // nothing left per fragment
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: materials[0].pbrMetallicRoughness.baseColorTexture reads "
+                         "TEXCOORD_1, which meshes[0].primitives[0] lacks: drawn without "
+                         "this texture"))
+      << warningsOf(model);
+  d.material()["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 2;
+  model = parseText(d.text());
+  EXPECT_FALSE(model.scene.objects[0].material.surface);
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: materials[0].pbrMetallicRoughness.baseColorTexture."
+                         "texCoord = 2: only TEXCOORD_0 and TEXCOORD_1 are read; drawn "
+                         "without this texture"))
+      << warningsOf(model);
+  d.material()["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 5}};
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: materials[0].pbrMetallicRoughness.baseColorTexture.index = 5: no such texture "
+            "(the file has 1)");
+  d.material()["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+  d.json["textures"][0]["source"] = 4;
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: textures[0].source = 4: no such image (the file has 1)");
+}
+
+TEST(Textures, ImagesComeFromDataUrisBufferViewsAndFiles) {
+  Document d = texturedQuad();
+  d.json["images"] = {{{"bufferView", d.view(pngTexture())}, {"mimeType", "image/png"}}};
+  GltfModel model = parseText(d.text());
+  EXPECT_EQ(model.scene.objects[0].material.surface->baseColor->image->width, 2);
+  // A mimeType that disagrees with the bytes is only a warning.
+  d.json["images"][0]["mimeType"] = "image/jpeg";
+  model = parseText(d.text());
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: images[0].mimeType = \"image/jpeg\", but the bytes are "
+                         "PNG: read as PNG"))
+      << warningsOf(model);
+
+  const fs::path dir = scratch("texture-files");
+  fs::create_directories(dir / "model" / "textures");
+  std::ofstream(dir / "model" / "textures" / "tex.png", std::ios::binary) << pngTexture();
+  std::ofstream(dir / "outside.png", std::ios::binary) << pngTexture();
+  fs::create_symlink(dir / "outside.png", dir / "model" / "link.png");
+  const auto load = [&](const std::string& uri) {
+    Document file = texturedQuad();
+    file.json["images"] = {{{"uri", uri}, {"name", "wood"}}};
+    std::ofstream(dir / "model" / "m.gltf") << file.text();
+    return messageOf([&] {
+      const GltfModel m = loadGltf(dir / "model" / "m.gltf");
+      EXPECT_EQ(m.scene.objects[0].material.surface->baseColor->image->name,
+                "images[0] (\"wood\")");
+    });
+  };
+  const std::string prefix = (dir / "model" / "m.gltf").string() + ": images[0].uri = ";
+  EXPECT_EQ(load("textures/tex.png"), "(no error)");
+  EXPECT_EQ(load("textures%2Ftex.png"), "(no error)");
+  EXPECT_EQ(load("../outside.png"),
+            prefix +
+                "\"../outside.png\": \"..\" is not allowed: files must lie inside the "
+                "model's folder (or an allowed root)" +
+                kUsedBy);
+  EXPECT_EQ(load("/etc/passwd"), prefix +
+                                     "\"/etc/passwd\": absolute paths are not allowed: a URI is "
+                                     "relative to the glTF file's folder" +
+                                     kUsedBy);
+  EXPECT_EQ(load("link.png"), prefix +
+                                  "\"link.png\": resolves outside the model's folder (symbolic "
+                                  "links are followed before the check)" +
+                                  kUsedBy);
+  EXPECT_EQ(load("missing.png"), prefix + "\"missing.png\": not a readable file" + kUsedBy);
+  // In memory, no file at all.
+  Document memory = texturedQuad();
+  memory.json["images"] = {{{"uri", "tex.png"}}};
+  EXPECT_EQ(messageOf([&] { parseText(memory.text()); }),
+            "t.gltf: images[0].uri = \"tex.png\": external files are not read for a glTF given in "
+            "memory" +
+                kUsedBy);
+}
+
+TEST(Textures, ImagesThatAreNotPngOrJpegAreRefusedNamingTheField) {
+  const auto error = [](const Json& image, Document d = texturedQuad()) {
+    d.json["images"] = {image};
+    return messageOf([&] { parseText(d.text()); });
+  };
+  EXPECT_EQ(error({{"uri", "data:text/plain;base64," + base64("hello, world")}}),
+            "t.gltf: images[0].uri = \"data:text/plain;base64,...\" (12 bytes): not an image: the "
+            "bytes are neither PNG nor JPEG" +
+                kUsedBy);
+  EXPECT_EQ(error({{"uri", "data:image/ktx2;base64,q0tUWCAyMLsNChoK"}}),
+            "t.gltf: images[0].uri = \"data:image/ktx2;base64,...\" (39 characters): KTX2 / Basis "
+            "Universal textures (KHR_texture_basisu) are not supported: only PNG and JPEG images "
+            "are read" +
+                kUsedBy);
+  Document d = texturedQuad();
+  const int ktx = d.view(std::string("\xabKTX 20\xbb\r\n\x1a\n\0\0\0\0", 16));
+  EXPECT_EQ(error({{"bufferView", ktx}, {"mimeType", "image/ktx2"}}, d),
+            "t.gltf: images[0].bufferView = " + std::to_string(ktx) +
+                ": KTX2 / Basis Universal textures (KHR_texture_basisu) are not supported: only "
+                "PNG and JPEG images are read" +
+                kUsedBy);
+  const std::string png = pngTexture();
+  const std::string truncated = error({{"uri", pngUri(png.substr(0, png.size() - 20))}});
+  EXPECT_EQ(truncated.rfind("t.gltf: images[0].uri = \"data:image/png;base64,...\" (" +
+                                std::to_string(png.size() - 20) +
+                                " bytes): the PNG data cannot be decoded (truncated or corrupt): ",
+                            0),
+            0u)
+      << truncated;
+  EXPECT_NE(truncated.find(kUsedBy), std::string::npos) << truncated;
+  EXPECT_EQ(error({{"uri", pngUri(test::pngBytes(1, 1, 4, 8, {0, 0, 0, 0}, 0, 5))}})
+                .rfind("t.gltf: images[0].uri = \"data:image/png;base64,...\"", 0),
+            0u);
+  const std::string huge = test::pngBytes(1, 1, 4, 8, {0, 0, 0, 0}, 50000, 50000);
+  EXPECT_EQ(error({{"uri", pngUri(huge)}}),
+            "t.gltf: images[0].uri = \"data:image/png;base64,...\" (" +
+                std::to_string(huge.size()) +
+                " bytes): 50000 x 50000 texels: over the limit of 16384 a side" + kUsedBy);
+
+  // KHR_texture_basisu: its PNG fallback is used; without one the texture is refused.
+  d = texturedQuad();
+  d.json["textures"][0]["extensions"] = {{"KHR_texture_basisu", {{"source", 0}}}};
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }), "(no error)");
+  d.json["textures"][0].erase("source");
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: textures[0].extensions.KHR_texture_basisu = {...}: KTX2 / Basis Universal "
+            "textures (KHR_texture_basisu) are not supported: only PNG and JPEG images are read, "
+            "and the texture has no PNG or JPEG \"source\" "
+            "(materials[0].pbrMetallicRoughness.baseColorTexture)");
+}
+
+TEST(Textures, OnlyImagesOfDrawnMaterialsAreDecoded) {
+  Document d = texturedQuad();
+  // Image 1 is garbage, named by texture 1, which material 1 uses on a mesh no node draws.
+  d.json["images"].push_back({{"uri", "data:text/plain;base64," + base64("not an image")}});
+  d.json["textures"].push_back({{"source", 1}});
+  d.json["materials"].push_back({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 1}}}}}});
+  d.json["meshes"].push_back(d.json["meshes"][0]);
+  d.json["meshes"][1]["primitives"][0]["material"] = 1;
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }), "(no error)");
+  d.json["nodes"].push_back({{"mesh", 1}});
+  d.json["scenes"][0]["nodes"] = {0, 1};
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }).rfind("t.gltf: images[1].uri = ", 0), 0u);
+}
+
+// ---- Materials with surface detail ------------------------------------------------------------
+
+TEST(SurfaceMaterials, AlphaModesFollowTheRulesWithTextures) {
+  Document d = texturedQuad();
+  d.material()["alphaMode"] = "BLEND";
+  d.material()["pbrMetallicRoughness"]["baseColorFactor"] = {0.8, 0.4, 0.2, 0.5};
+  d.material()["pbrMetallicRoughness"]["metallicFactor"] = 0.25;
+  Material m = parseText(d.text()).scene.objects[0].material;
+  EXPECT_FLOAT_EQ(m.diffuse.r, 0.8f * 0.75f);
+  EXPECT_FLOAT_EQ(m.diffuse.a, 0.5f);
+  EXPECT_FLOAT_EQ(m.specular.r, 0.04f * 0.75f + 0.8f * 0.25f);
+  EXPECT_EQ(m.surface->alphaMode, AlphaMode::Blend);
+  EXPECT_TRUE(m.translucent());
+  // MASK with a base-colour texture: alpha is per fragment, the primitive is drawn whatever the
+  // factor says.
+  d.material()["alphaMode"] = "MASK";
+  d.material()["alphaCutoff"] = 0.7;
+  const GltfModel masked = parseText(d.text());
+  ASSERT_EQ(masked.scene.objects.size(), 1u);
+  m = masked.scene.objects[0].material;
+  EXPECT_EQ(m.surface->alphaMode, AlphaMode::Mask);
+  EXPECT_FLOAT_EQ(m.surface->alphaCutoff, 0.7f);
+  EXPECT_FLOAT_EQ(m.diffuse.a, 1.0f);
+  EXPECT_FALSE(m.translucent());
+  // MASK with textures that carry no alpha: one alpha per primitive, under the cut-off.
+  d.material()["normalTexture"] = {{"index", 0}};
+  d.material()["pbrMetallicRoughness"].erase("baseColorTexture");
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: scenes[0] = (unnamed): the scene has no triangles to draw (no node with a "
+            "triangle mesh)");
+}
+
+TEST(SurfaceMaterials, VertexColoursArePerVertexNotAveraged) {
+  Document d = texturedQuad(false);
+  d.material()["pbrMetallicRoughness"].erase("baseColorTexture");
+  d.json.erase("textures");
+  d.json.erase("images");
+  // VEC3 normalised unsigned bytes: alpha 1.
+  d.primitive()["attributes"]["COLOR_0"] =
+      d.accessor(valueBytes<std::uint8_t>({255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255}), 5121,
+                 4, "VEC3", true);
+  GltfModel model = parseText(d.text());
+  const Object& o = model.scene.objects[0];
+  ASSERT_TRUE(o.material.surface);
+  EXPECT_FALSE(o.material.surface->textured());
+  EXPECT_EQ(o.mesh->colors,
+            std::vector<glm::vec4>({{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}}));
+  EXPECT_EQ(o.material.diffuse, glm::vec4(0.5f, 1, 1, 1));  // the factor alone
+  for (const std::string& w : model.warnings) EXPECT_EQ(w.find("mean colour"), std::string::npos);
+  // MASK with COLOR_0: alpha per fragment, drawn.
+  d.material()["alphaMode"] = "MASK";
+  d.material()["pbrMetallicRoughness"]["baseColorFactor"] = {1, 1, 1, 0.1};
+  EXPECT_EQ(parseText(d.text()).scene.objects.size(), 1u);
+  // Without textures or colours there is no surface material: the lecture's equation exactly.
+  d.primitive()["attributes"].erase("COLOR_0");
+  d.material()["alphaMode"] = "OPAQUE";
+  EXPECT_FALSE(parseText(d.text()).scene.objects[0].material.surface);
+}
+
+// ---- Attributes, sparse accessors, quantization -------------------------------------------------
+
+TEST(Attributes, TexcoordsColoursAndTangentsAreReadOnePerPosition) {
+  Document d = texturedQuad(false);
+  d.primitive()["attributes"]["TEXCOORD_0"] =
+      d.accessor(valueBytes<std::uint8_t>({0, 0, 0, 255, 255, 255, 255, 0}), 5121, 4, "VEC2", true);
+  d.material()["normalTexture"] = {{"index", 0}};
+  d.primitive()["attributes"]["TANGENT"] =
+      d.accessor(floatBytes({2, 0, 0, 1, 2, 0, 0, -1, 0, 0, 0, 1, 1, 0, 0, 0.5f}), 5126, 4, "VEC4");
+  const GltfModel model = parseText(d.text());
+  const Mesh& mesh = *model.scene.objects[0].mesh;
+  EXPECT_EQ(mesh.texcoords0, std::vector<glm::vec2>({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));
+  // The file's tangents: unit length, w its sign.
+  EXPECT_EQ(mesh.tangents,
+            std::vector<glm::vec4>({{1, 0, 0, 1}, {1, 0, 0, -1}, {0, 0, 0, 1}, {1, 0, 0, 1}}));
+  // One per position.
+  d.primitive()["attributes"]["TANGENT"] =
+      d.accessor(floatBytes({1, 0, 0, 1, 1, 0, 0, 1}), 5126, 2, "VEC4");
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: meshes[0].primitives[0].attributes.TANGENT = 2 tangents: needs one per "
+            "position (4)");
+  // Integer texture coordinates must be normalised, unless KHR_mesh_quantization is used.
+  d = texturedQuad(false);
+  const int raw = d.accessor(valueBytes<std::uint8_t>({0, 0, 0, 1, 1, 1, 1, 0}), 5121, 4, "VEC2");
+  d.primitive()["attributes"]["TEXCOORD_0"] = raw;
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: accessors[" + std::to_string(raw) +
+                "].normalized = false: meshes[0].primitives[0].attributes.TEXCOORD_0 with integer "
+                "components must be normalized (or the file must use KHR_mesh_quantization)");
+  d.json["extensionsUsed"] = {"KHR_mesh_quantization"};
+  EXPECT_EQ(parseText(d.text()).scene.objects[0].mesh->texcoords0[2], glm::vec2(1, 1));
+}
+
+TEST(Attributes, QuantizedPositionsAndNormalsNeedTheExtension) {
+  Document d = texturedQuad(false, false);
+  d.json.erase("materials");
+  d.json.erase("textures");
+  d.json.erase("images");
+  d.primitive().erase("material");
+  // Positions as integers (the node's scale dequantises them), normals as normalised bytes.
+  const int positions =
+      d.accessor(valueBytes<std::uint16_t>({0, 2, 0, 0, 0, 0, 2, 0, 0, 2, 2, 0}), 5123, 4, "VEC3");
+  d.primitive()["attributes"]["POSITION"] = positions;
+  d.primitive()["attributes"]["NORMAL"] =
+      d.accessor(valueBytes<std::int8_t>({0, 0, 127, 0, 0, 127, 0, 0, 127, 0, 0, 127, 0, 0}), 5120,
+                 4, "VEC3", true);
+  d.json["nodes"][0]["scale"] = {0.5, 0.5, 0.5};
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            "t.gltf: accessors[" + std::to_string(positions) +
+                "].componentType = 5123: allowed for meshes[0].primitives[0].attributes.POSITION "
+                "only with KHR_mesh_quantization, which the file does not use (extensionsUsed)");
+  d.json["extensionsUsed"] = {"KHR_mesh_quantization"};
+  d.json["extensionsRequired"] = {"KHR_mesh_quantization"};
+  const GltfModel model = parseText(d.text());
+  const Object& o = model.scene.objects[0];
+  EXPECT_EQ(o.mesh->positions[2], glm::vec3(2, 0, 0));
+  EXPECT_EQ(o.mesh->normals[0], glm::vec3(0, 0, 1));
+  EXPECT_EQ(glm::vec3(o.model * glm::vec4(o.mesh->positions[2], 1)), glm::vec3(1, 0, 0));
+}
+
+TEST(Accessors, SparseAccessorsReplaceTheirElements) {
+  Document d = texturedQuad(false);
+  d.json.erase("textures");
+  d.json.erase("images");
+  d.material()["pbrMetallicRoughness"].erase("baseColorTexture");
+  // Element 2 of the positions becomes (2, 0, 0).
+  const int indices = d.view(valueBytes<std::uint8_t>({2}));
+  const int values = d.view(floatBytes({2, 0, 0}));
+  Json& position = d.json["accessors"][d.primitive()["attributes"]["POSITION"].get<int>()];
+  position["sparse"] = {{"count", 1},
+                        {"indices", {{"bufferView", indices}, {"componentType", 5121}}},
+                        {"values", {{"bufferView", values}}}};
+  EXPECT_EQ(parseText(d.text()).scene.objects[0].mesh->positions[2], glm::vec3(2, 0, 0));
+  // Without a buffer view: zeros, but for the sparse elements.
+  const int all = d.view(valueBytes<std::uint16_t>({0, 1, 2, 3}));
+  const int four = d.view(floatBytes({0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0}));
+  position.erase("bufferView");
+  position["sparse"] = {{"count", 4},
+                        {"indices", {{"bufferView", all}, {"componentType", 5123}}},
+                        {"values", {{"bufferView", four}}}};
+  EXPECT_EQ(parseText(d.text()).scene.objects[0].mesh->positions[3], glm::vec3(1, 1, 0));
+  // Every index checked: in range, strictly increasing, inside its buffer view.
+  const int position0 = d.primitive()["attributes"]["POSITION"].get<int>();
+  const std::string field = "t.gltf: accessors[" + std::to_string(position0) + "].sparse";
+  position["sparse"]["indices"]["bufferView"] = d.view(valueBytes<std::uint16_t>({0, 1, 9, 3}));
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            field + ".indices = element 2 = 9: out of range for the accessor's 4 elements");
+  position["sparse"]["indices"]["bufferView"] = d.view(valueBytes<std::uint16_t>({0, 2, 1, 3}));
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            field + ".indices = element 2 = 1: sparse indices must be strictly increasing");
+  position["sparse"]["indices"]["bufferView"] = d.view(valueBytes<std::uint16_t>({0, 1}));
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            field + ".indices = offset 0, 8 bytes: reads past the end of buffer view " +
+                std::to_string(position["sparse"]["indices"]["bufferView"].get<int>()) +
+                " (4 bytes)");
+  position["sparse"]["count"] = 5;
+  EXPECT_EQ(messageOf([&] { parseText(d.text()); }),
+            field + ".count = 5: must be in [1, the accessor's count 4]");
+}
+
+// ---- New vertices: flat and smooth normals, mirroring, tangents ---------------------------------
+
+TEST(Remeshing, FlatAndSmoothNormalsCarryTheCornersAttributes) {
+  // Two triangles of the quad with its positions split along the diagonal (a UV seam): vertex
+  // 4 is where 0 is and 5 where 2 is, with other texture coordinates.
+  Document d = texturedQuad(false, false);
+  d.material()["normalTexture"] = {{"index", 0}};
+  d.primitive()["attributes"]["POSITION"] = d.accessor(
+      floatBytes({0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 1, 0, 0}), 5126, 6, "VEC3");
+  d.primitive()["attributes"]["TEXCOORD_0"] =
+      d.accessor(floatBytes({0, 0, 0, 1, 1, 1, 1, 0, 0.5f, 0, 0.5f, 1}), 5126, 6, "VEC2");
+  d.primitive()["indices"] =
+      d.accessor(valueBytes<std::uint16_t>({0, 1, 2, 4, 5, 3}), 5123, 6, "SCALAR");
+  const Mesh flat = *parseText(d.text()).scene.objects[0].mesh;
+  ASSERT_EQ(flat.positions.size(), 6u);
+  EXPECT_EQ(flat.texcoords0,
+            std::vector<glm::vec2>({{0, 0}, {0, 1}, {1, 1}, {0.5f, 0}, {0.5f, 1}, {1, 0}}));
+  EXPECT_EQ(flat.normals[4], glm::vec3(0, 0, 1));
+  GltfOptions smooth;
+  smooth.missingNormals = GltfNormals::Smooth;
+  const Mesh welded = *parseText(d.text(), smooth).scene.objects[0].mesh;
+  // The seam's corners keep their own coordinates: 6 vertices, not the 4 positions.
+  ASSERT_EQ(welded.positions.size(), 6u);
+  for (std::size_t k = 0; k < welded.indices.size(); ++k)
+    EXPECT_EQ(welded.texcoords0[welded.indices[k]], flat.texcoords0[k]) << k;
+  // A normal map on a mesh without normals: flat normals, then generated tangents.
+  EXPECT_EQ(flat.tangents.size(), flat.positions.size());
+}
+
+// B = w cross(N, T) in world space, for the object's mesh vertex `v`.
+glm::vec3 worldBitangent(const Object& o, std::size_t v) {
+  const glm::mat3 m(o.model);
+  const glm::vec3 n = m * o.mesh->normals[v];
+  const glm::vec3 t = m * glm::vec3(o.mesh->tangents[v]);
+  return o.mesh->tangents[v].w * glm::cross(n, t);
+}
+
+TEST(Remeshing, AMirroringNodeNegatesTangentXAndFlipsItsHandedness) {
+  Document d = texturedQuad();
+  d.material()["normalTexture"] = {{"index", 0}};
+  const glm::vec4 tangent = glm::normalize(glm::vec4(1, 0.5f, 0, 0));
+  d.primitive()["attributes"]["TANGENT"] =
+      d.accessor(floatBytes({tangent.x, tangent.y, 0, 1, tangent.x, tangent.y, 0, 1, tangent.x,
+                             tangent.y, 0, 1, tangent.x, tangent.y, 0, 1}),
+                 5126, 4, "VEC4");
+  d.json["nodes"][0]["scale"] = {-1, 1, 1};
+  const Object o = parseText(d.text()).scene.objects[0];
+  EXPECT_GT(glm::determinant(glm::mat3(o.model)), 0.0f);
+  EXPECT_NEAR(glm::length(o.mesh->tangents[0] - glm::vec4(-tangent.x, tangent.y, 0, -1)), 0.0f,
+              1e-6f);
+  // What glTF puts in the world under W = diag(-1, 1, 1): the tangent W T, and the bitangent W B
+  // of the object's own frame B = w cross(N, T) (a reflection maps the frame, it does not
+  // recompute a cross product). Facet's mirrored mesh under its own model matrix gives the same.
+  const glm::mat3 w(glm::vec3(-1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1));
+  const glm::vec3 expectedT = w * glm::vec3(tangent);
+  const glm::vec3 expectedB = w * glm::cross(glm::vec3(0, 0, 1), glm::vec3(tangent));
+  for (std::size_t v = 0; v < o.mesh->positions.size(); ++v) {
+    const glm::vec3 t = glm::mat3(o.model) * glm::vec3(o.mesh->tangents[v]);
+    EXPECT_NEAR(glm::length(t - expectedT), 0.0f, 1e-6f) << v;
+    EXPECT_NEAR(glm::length(worldBitangent(o, v) - expectedB), 0.0f, 1e-6f) << v;
+  }
+}
+
+Mesh quad(const std::vector<glm::vec2>& uv) {
+  Mesh mesh;
+  mesh.positions = {{0, 1, 0}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+  mesh.normals.assign(4, glm::vec3(0, 0, 1));
+  mesh.texcoords0 = uv;
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  return mesh;
+}
+
+TEST(Tangents, AnUprightImageGivesPlusXAndPositiveHandedness) {
+  Mesh mesh = quad({{0, 0}, {0, 1}, {1, 1}, {1, 0}});
+  generateTangents(mesh);
+  ASSERT_EQ(mesh.positions.size(), 4u);
+  for (const glm::vec4& t : mesh.tangents) {
+    EXPECT_NEAR(glm::length(glm::vec3(t) - glm::vec3(1, 0, 0)), 0.0f, 1e-6f);
+    EXPECT_EQ(t.w, 1.0f);  // B = cross(+Z, +X) = +Y: the image's top (v = 0)
+  }
+}
+
+TEST(Tangents, MirroredCoordinatesGiveNegativeHandedness) {
+  Mesh mesh = quad({{1, 0}, {1, 1}, {0, 1}, {0, 0}});  // u runs right to left
+  generateTangents(mesh);
+  for (const glm::vec4& t : mesh.tangents) {
+    EXPECT_NEAR(glm::length(glm::vec3(t) - glm::vec3(-1, 0, 0)), 0.0f, 1e-6f);
+    EXPECT_EQ(t.w, -1.0f);  // B = -cross(+Z, -X) = +Y still points to the image's top
+  }
+  // The second set, on request.
+  Mesh second = quad({{0, 0}, {0, 0}, {0, 0}, {0, 0}});
+  second.texcoords1 = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+  generateTangents(second, 1);
+  EXPECT_NEAR(second.tangents[0].x, 1.0f, 1e-6f);
+}
+
+TEST(Tangents, AVertexWhoseTrianglesDisagreeIsSplit) {
+  // Two quads side by side; the right one mirrors the texture across their shared edge (x = 1).
+  Mesh mesh;
+  mesh.positions = {{0, 1, 0}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 1, 0}};
+  mesh.normals.assign(6, glm::vec3(0, 0, 1));
+  mesh.texcoords0 = {{0, 0}, {0, 1}, {1, 1}, {1, 0}, {0, 1}, {0, 0}};
+  mesh.colors.assign(6, glm::vec4(0.5f));
+  mesh.indices = {0, 1, 2, 0, 2, 3, 3, 2, 4, 3, 4, 5};
+  generateTangents(mesh);
+  // Vertices 2 and 3 (on the edge) are used by both handednesses: each gets a copy.
+  ASSERT_EQ(mesh.positions.size(), 8u);
+  ASSERT_EQ(mesh.texcoords0.size(), 8u);
+  ASSERT_EQ(mesh.colors.size(), 8u);
+  ASSERT_EQ(mesh.tangents.size(), 8u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const glm::vec4 t = mesh.tangents[mesh.indices[k]];
+    EXPECT_EQ(t.w, 1.0f) << k;
+    EXPECT_NEAR(t.x, 1.0f, 1e-6f) << k;
+  }
+  for (std::size_t k = 6; k < 12; ++k) {
+    const std::uint32_t v = mesh.indices[k];
+    EXPECT_EQ(mesh.tangents[v].w, -1.0f) << k;
+    EXPECT_NEAR(mesh.tangents[v].x, -1.0f, 1e-6f) << k;
+  }
+  EXPECT_EQ(mesh.positions[mesh.indices[6]], glm::vec3(1, 1, 0));
+  EXPECT_NE(mesh.indices[6], 3u);
+}
+
+TEST(Tangents, DegenerateCoordinatesGiveAnyUnitVectorPerpendicularToTheNormal) {
+  Mesh mesh = quad({{0.5f, 0.5f}, {0.5f, 0.5f}, {0.5f, 0.5f}, {0.5f, 0.5f}});
+  mesh.normals.assign(4, glm::normalize(glm::vec3(0, 1, 1)));
+  generateTangents(mesh);
+  for (const glm::vec4& t : mesh.tangents) {
+    EXPECT_NEAR(glm::length(glm::vec3(t)), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::dot(glm::vec3(t), mesh.normals[0]), 0.0f, 1e-6f);
+    EXPECT_EQ(t.w, 1.0f);
+  }
+}
+
+// ---- Real models ------------------------------------------------------------------------------
+
+const fs::path kSamples = fs::path(FACET_SOURCE_DIR) / "tests/data/gltf/sample-models";
+
+TEST(SampleModels, DuckHasItsBaseColourTexture) {
+  const GltfModel model = loadGltf(kSamples / "Duck/Duck.glb");
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  const Material& m = model.scene.objects[0].material;
+  ASSERT_TRUE(m.surface && m.surface->baseColor);
+  EXPECT_GT(m.surface->baseColor->image->width, 0);
+  EXPECT_EQ(m.surface->baseColor->sampler.minFilter, TextureFilter::Nearest);  // 9986
+  EXPECT_EQ(m.surface->baseColor->sampler.mipFilter, TextureFilter::Linear);
+  EXPECT_EQ(model.scene.objects[0].mesh->texcoords0.size(),
+            model.scene.objects[0].mesh->positions.size());
+}
+
+TEST(SampleModels, TwoSidedPlaneReadsItsPngFilesAndTangents) {
+  const GltfModel model = loadGltf(kSamples / "TwoSidedPlane/TwoSidedPlane.gltf");
+  const Object& o = model.scene.objects[0];
+  ASSERT_TRUE(o.material.surface);
+  EXPECT_TRUE(o.material.surface->baseColor && o.material.surface->metallicRoughness &&
+              o.material.surface->normal);
+  EXPECT_TRUE(o.twoSided);
+  EXPECT_EQ(o.mesh->tangents.size(), o.mesh->positions.size());
+  EXPECT_EQ(o.mesh->tangents[0], glm::vec4(0, 0, -1, 1));  // as the file gives them
+}
+
+TEST(SampleModels, VertexColoursReachTheMesh) {
+  const GltfModel box = loadGltf(kSamples / "BoxVertexColors/BoxVertexColors.glb");
+  bool coloured = false;
+  for (const Object& o : box.scene.objects) coloured = coloured || !o.mesh->colors.empty();
+  EXPECT_TRUE(coloured);
+  const GltfModel test = loadGltf(kSamples / "VertexColorTest/VertexColorTest.glb");
+  std::size_t colouredObjects = 0;
+  for (const Object& o : test.scene.objects) colouredObjects += !o.mesh->colors.empty();
+  EXPECT_GT(colouredObjects, 0u);
+}
+
+TEST(SampleModels, EveryCopiedModelLoads) {
+  for (const char* name : {"Box/Box.glb", "OrientationTest/OrientationTest.glb",
+                           "TextureCoordinateTest/TextureCoordinateTest.glb"}) {
+    EXPECT_EQ(messageOf([&] { loadGltf(kSamples / name); }), "(no error)") << name;
+  }
+}
+
+// The Khronos selection the project keeps beside the repository (../shared/assets), when it is
+// there: every one must load (FACET_SAMPLE_MODELS names another folder).
+TEST(SampleModels, TheSharedSelectionLoads) {
+  const char* chosen = std::getenv("FACET_SAMPLE_MODELS");
+  const fs::path dir = chosen && *chosen
+                           ? fs::path(chosen)
+                           : fs::path(FACET_SOURCE_DIR) / "../shared/assets/gltf/sample-models";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " is not here";
+  std::size_t loaded = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (!isGltfPath(entry.path())) continue;
+    EXPECT_EQ(messageOf([&] {
+                const GltfModel model = loadGltf(entry.path());
+                EXPECT_FALSE(model.scene.objects.empty());
+              }),
+              "(no error)")
+        << entry.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 15u);
 }
 
 }  // namespace

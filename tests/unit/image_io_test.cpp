@@ -1,15 +1,18 @@
 // writeImage / readImage without a device: 8-bit PNG through libpng in the engine, the other
-// formats through the image module (docs/ARCHITECTURE.md, "Image module").
+// formats through the image module (docs/ARCHITECTURE.md, "Image module"); and textures decoded
+// from memory through the module (decodeTexture: PNG and JPEG to 8-bit RGBA, docs/GLTF.md).
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "../support/gltf_writer.hpp"
 #include "facet/errors.hpp"
 #include "facet/image.hpp"
 
@@ -139,6 +142,148 @@ TEST(ImageIoRouting, OnlyNonPngOutputsNeedTheModule) {
   EXPECT_TRUE(writeNeedsImageModule("a.png", OutputFormat::Rgba32F));
   EXPECT_TRUE(writeNeedsImageModule("a.exr", OutputFormat::Rgba32F));
   EXPECT_TRUE(writeNeedsImageModule("a.jpg", OutputFormat::Rgba8));
+}
+
+// ---- Textures from memory ----------------------------------------------------------------
+
+TextureImage decode(const std::string& bytes, const TextureLimits& limits = {}) {
+  return decodeTexture(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), "t",
+                       limits);
+}
+
+std::string decodeError(const std::string& bytes, const TextureLimits& limits = {}) {
+  try {
+    decode(bytes, limits);
+  } catch (const TextureDecodeError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::vector<std::uint8_t> bytesOf(std::initializer_list<int> values) {
+  std::vector<std::uint8_t> out;
+  for (int v : values) out.push_back(static_cast<std::uint8_t>(v));
+  return out;
+}
+
+TEST(TextureDecode, RgbaPngIsReadExactlyTopRowFirst) {
+  // 2 x 2: red, green / blue, half-transparent white. Alpha stays straight (not premultiplied).
+  const std::string png = test::pngBytes(
+      2, 2, 4, 8, {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128});
+  const TextureImage image = decode(png);
+  EXPECT_EQ(image.name, "t");
+  EXPECT_EQ(image.width, 2);
+  EXPECT_EQ(image.height, 2);
+  EXPECT_EQ(image.rgba,
+            bytesOf({255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128}));
+}
+
+TEST(TextureDecode, GreyGreyAlphaAndRgbAreExpandedToRgba) {
+  EXPECT_EQ(decode(test::pngBytes(2, 1, 1, 8, {10, 200})).rgba,
+            bytesOf({10, 10, 10, 255, 200, 200, 200, 255}));
+  EXPECT_EQ(decode(test::pngBytes(2, 1, 2, 8, {10, 20, 200, 0})).rgba,
+            bytesOf({10, 10, 10, 20, 200, 200, 200, 0}));
+  EXPECT_EQ(decode(test::pngBytes(1, 2, 3, 8, {1, 2, 3, 4, 5, 6})).rgba,
+            bytesOf({1, 2, 3, 255, 4, 5, 6, 255}));
+}
+
+TEST(TextureDecode, SixteenBitChannelsAreRoundedToEight) {
+  // v / 65535 * 255 rounded: 0x1234 = 4660 -> 18.13 -> 18; 0x8080 -> 128; 65535 -> 255.
+  const TextureImage image = decode(test::pngBytes(1, 1, 4, 16, {0x1234, 0x8080, 65535, 0}));
+  EXPECT_EQ(image.rgba, bytesOf({18, 128, 255, 0}));
+  EXPECT_EQ(readImageHeader(
+                reinterpret_cast<const std::uint8_t*>(test::pngBytes(1, 1, 1, 16, {1}).data()),
+                test::pngBytes(1, 1, 1, 16, {1}).size())
+                .bitsPerChannel,
+            16);
+}
+
+TEST(TextureDecode, JpegIsDecodedCloseToWhatWasWritten) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("facet-texture-jpeg-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  Image flat;
+  flat.width = 16;
+  flat.height = 8;
+  for (int i = 0; i < 16 * 8; ++i) flat.bytes.insert(flat.bytes.end(), {200, 100, 50, 255});
+  ImageWriteOptions options;
+  options.jpegQuality = 100;
+  writeImage(dir / "flat.jpg", flat, options);
+  const std::vector<char> file = fileBytes(dir / "flat.jpg");
+  std::filesystem::remove_all(dir);
+  const std::string bytes(file.begin(), file.end());
+  EXPECT_EQ(encodedImageType(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
+            EncodedImageType::Jpeg);
+  const TextureImage image = decode(bytes);
+  ASSERT_EQ(image.width, 16);
+  ASSERT_EQ(image.height, 8);
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    EXPECT_NEAR(image.rgba[i], 200, 3);
+    EXPECT_NEAR(image.rgba[i + 1], 100, 3);
+    EXPECT_NEAR(image.rgba[i + 2], 50, 3);
+    EXPECT_EQ(image.rgba[i + 3], 255);
+  }
+}
+
+TEST(TextureDecode, TruncatedOrCorruptDataIsATextureDecodeError) {
+  std::vector<std::uint16_t> noise;
+  for (int i = 0; i < 64 * 64 * 3; ++i) noise.push_back(static_cast<std::uint16_t>(i * 7 % 251));
+  const std::string png = test::pngBytes(64, 64, 3, 8, noise);
+  EXPECT_EQ(decodeError(png.substr(0, png.size() / 2)).rfind("the PNG data cannot be decoded", 0),
+            0u)
+      << decodeError(png.substr(0, png.size() / 2));
+  EXPECT_EQ(decodeError(png.substr(0, 20)).rfind("the PNG header cannot be read", 0), 0u)
+      << decodeError(png.substr(0, 20));
+  // A JPEG signature with nothing of a JPEG after it.
+  EXPECT_EQ(decodeError(std::string("\xff\xd8\xff\xe0garbage garbage garbage", 26))
+                .rfind("the JPEG header cannot be read", 0),
+            0u)
+      << decodeError(std::string("\xff\xd8\xff\xe0garbage garbage garbage", 26));
+}
+
+TEST(TextureDecode, AbsurdDimensionsAreRefusedFromTheHeaderAlone) {
+  // The header claims 100000 x 100000 texels over 1 x 1 of data: refused before any pixel.
+  const std::string huge = test::pngBytes(1, 1, 4, 8, {1, 2, 3, 4}, 100000, 100000);
+  EXPECT_EQ(decodeError(huge), "100000 x 100000 texels: over the limit of 16384 a side");
+  const std::string wide = test::pngBytes(1, 1, 4, 8, {1, 2, 3, 4}, 16384, 8192);
+  EXPECT_EQ(decodeError(wide), "16384 x 8192 texels: over the limit of 67108864 texels an image");
+  TextureLimits small;
+  small.maxSide = 2;
+  EXPECT_EQ(decodeError(test::pngBytes(3, 1, 1, 8, {0, 0, 0}), small),
+            "3 x 1 texels: over the limit of 2 a side");
+  EncodedImageHeader empty;
+  empty.width = 0;
+  empty.height = 16;
+  empty.channels = 4;
+  EXPECT_EQ(textureSizeProblem(empty, {}), "0 x 16 texels: an image needs at least one texel");
+}
+
+TEST(TextureDecode, OnlyPngAndJpegAreRead) {
+  EXPECT_EQ(decodeError("just some text, no image"),
+            "not an image: the bytes are neither PNG nor JPEG");
+  const std::string ktx2("\xabKTX 20\xbb\r\n\x1a\n\0\0\0\0", 16);
+  EXPECT_EQ(encodedImageType(reinterpret_cast<const std::uint8_t*>(ktx2.data()), ktx2.size()),
+            EncodedImageType::Ktx2);
+  EXPECT_EQ(decodeError(ktx2), "a KTX2 image: only PNG and JPEG textures are read");
+  EXPECT_EQ(decodeError("GIF89a......"), "a GIF image: only PNG and JPEG textures are read");
+  EXPECT_EQ(decodeError(""), "not an image: the bytes are neither PNG nor JPEG");
+}
+
+TEST(TextureDecode, SeveralImagesDecodeAtOnce) {
+  std::vector<std::string> pngs;
+  for (int i = 0; i < 8; ++i)
+    pngs.push_back(test::pngBytes(
+        32, 32, 1, 8, std::vector<std::uint16_t>(32 * 32, static_cast<std::uint16_t>(i * 30))));
+  std::vector<TextureImage> images(pngs.size());
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < pngs.size(); ++i)
+    threads.emplace_back([&, i] { images[i] = decode(pngs[i]); });
+  for (std::thread& t : threads) t.join();
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    ASSERT_EQ(images[i].rgba.size(), 32u * 32u * 4u);
+    EXPECT_EQ(images[i].rgba[0], i * 30);
+    EXPECT_EQ(images[i].rgba[3], 255);
+  }
 }
 
 }  // namespace

@@ -6,8 +6,10 @@
 //
 // Hostile files are expected: the loader reads no file outside the model's folder (or a root
 // named in GltfOptions::allowedRoots), checks every index and byte range before it reads, caps
-// sizes and counts, and never decodes an image. Every problem is an InputError naming the file,
-// the glTF field (as a JSON path: "accessors[3].count") and the value.
+// sizes and counts, and decodes only the PNG and JPEG images that drawn materials use, each
+// after its header has been checked against the texture limits. Every problem is an InputError
+// naming the file, the glTF field (as a JSON path: "accessors[3].count", "images[2].uri") and
+// the value.
 #pragma once
 
 #include <cstddef>
@@ -35,6 +37,10 @@ struct GltfLimits {
   std::uint64_t maxVertices = 16u << 20;   // after conversion, all primitives together
   std::uint64_t maxTriangles = 16u << 20;  // after conversion, all primitives together
   std::size_t maxObjects = 65536;          // primitives drawn (instances included)
+  // Textures, checked on each image's header before any pixel is decoded.
+  int maxTextureSide = 16384;                    // texels along either side of one image
+  std::uint64_t maxTextureTexels = 64ull << 20;  // width * height of one image
+  std::uint64_t maxTotalTexels = 256ull << 20;   // all images decoded for the model (1 GiB)
 };
 
 struct GltfOptions {
@@ -71,7 +77,7 @@ struct GltfModel {
   std::vector<int> objectNodes;            // per scene.objects entry: its glTF node
   std::vector<int> objectMaterials;        // per scene.objects entry: its glTF material, -1 default
   std::vector<std::string> materialNames;  // the file's "materials", by index
-  std::vector<std::string> warnings;       // what was not used: textures, extensions, ...
+  std::vector<std::string> warnings;       // what was not used: primitives, extensions, ...
   bool cameraFromFile = false;
 };
 

@@ -5,8 +5,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "facet/texture.hpp"
 
 namespace facet {
 
@@ -80,5 +83,52 @@ void writeImage(const std::filesystem::path& path, const Image& image,
                 const ImageWriteOptions& options);
 // Reads an image written by writeImage (8-bit or float RGBA).
 Image readImage(const std::filesystem::path& path);
+
+// ---- Texture images (glTF's "images"): PNG or JPEG held in memory, decoded to TextureImage.
+
+// What encoded image bytes are, by their signature (first bytes), whatever a name or MIME type
+// says.
+enum class EncodedImageType { Png, Jpeg, Ktx2, Webp, Gif, Bmp, Unknown };
+EncodedImageType encodedImageType(const std::uint8_t* bytes, std::size_t size);
+const char* toString(EncodedImageType type);  // "PNG", "JPEG", "KTX2", ..., "unknown"
+
+// What one texture may be: checked on the header, before any pixel is decoded or any memory
+// for them is taken (docs/GLTF.md, "Hostile input").
+struct TextureLimits {
+  int maxSide = 16384;                    // texels along either side
+  std::uint64_t maxTexels = 64ull << 20;  // width * height (64 Mi: 256 MiB decoded)
+};
+
+struct EncodedImageHeader {
+  EncodedImageType type = EncodedImageType::Unknown;
+  int width = 0;
+  int height = 0;
+  int channels = 0;        // as stored: 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
+  int bitsPerChannel = 0;  // as stored: 8 or 16
+};
+
+// A texture that cannot be read. what() is the reason alone ("the data is truncated: ...",
+// "0 x 16 texels: an image needs at least one texel"), for the caller to name the file and field.
+class TextureDecodeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The header of a PNG or JPEG (nothing else is read), through the image module. Throws
+// TextureDecodeError for bytes that are no PNG or JPEG or whose header cannot be read, and
+// std::runtime_error when the image module cannot be loaded.
+EncodedImageHeader readImageHeader(const std::uint8_t* bytes, std::size_t size);
+
+// Why an image of this header is refused under `limits`, or nothing.
+std::optional<std::string> textureSizeProblem(const EncodedImageHeader& header,
+                                              const TextureLimits& limits);
+
+// Decodes a PNG or JPEG to 8-bit RGBA: grey becomes (g, g, g, 255), grey + alpha (g, g, g, a),
+// RGB gets alpha 255, 16-bit channels are rounded to 8, alpha is kept as stored (straight, never
+// premultiplied), row 0 is the top row. The header is read and checked against `limits` first.
+// `name` becomes the image's name. Several images may be decoded at once on different threads.
+// Throws as readImageHeader, and TextureDecodeError for truncated or corrupt pixel data.
+TextureImage decodeTexture(const std::uint8_t* bytes, std::size_t size, std::string name,
+                           const TextureLimits& limits = {});
 
 }  // namespace facet

@@ -70,6 +70,21 @@ bool FileGuard::insideAllowedRoot(const fs::path& resolved) const {
   return false;
 }
 
+fs::path FileGuard::resolve(const std::string& relative, std::string& why) const {
+  if (const auto problem = uriProblem(relative, allowsParentSegments())) {
+    why = *problem;
+    return {};
+  }
+  const fs::path resolved = canonicalOrEmpty(baseDir_ / relative);
+  if (resolved.empty() || !insideAllowedRoot(resolved)) {
+    why = "resolves outside the model's folder" +
+          std::string(allowedRoots_.empty() ? "" : " and every allowed root") +
+          " (symbolic links are followed before the check)";
+    return {};
+  }
+  return resolved;
+}
+
 fs::path FileGuard::admit(const std::string& joined) {
   if (baseDirText_.empty()) {
     refuse(joined, "external files are not read for a glTF given in memory");
@@ -79,18 +94,49 @@ fs::path FileGuard::admit(const std::string& joined) {
   // tinygltf also tries the current directory ("./uri"); only the model's folder counts.
   if (joined.compare(0, prefix.size(), prefix) != 0) return {};
   const std::string relative = joined.substr(prefix.size());
-  if (const auto problem = uriProblem(relative, allowsParentSegments())) {
-    refuse(relative, *problem);
-    return {};
-  }
-  const fs::path resolved = canonicalOrEmpty(baseDir_ / relative);
-  if (resolved.empty() || !insideAllowedRoot(resolved)) {
-    refuse(relative, "resolves outside the model's folder" +
-                         std::string(allowedRoots_.empty() ? "" : " and every allowed root") +
-                         " (symbolic links are followed before the check)");
-    return {};
-  }
+  std::string why;
+  const fs::path resolved = resolve(relative, why);
+  if (resolved.empty()) refuse(relative, why);
   return resolved;
+}
+
+bool FileGuard::readCapped(const fs::path& resolved, std::vector<unsigned char>& out,
+                           std::string& why) {
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(resolved, error);
+  if (error || !fs::is_regular_file(resolved, error)) {
+    why = "not a readable file";
+    return false;
+  }
+  if (size > limits_.maxFileBytes || bytesRead_ + size > limits_.maxTotalBufferBytes) {
+    why = std::to_string(size) + " bytes is over the limit (" +
+          std::to_string(limits_.maxFileBytes) + " bytes a file, " +
+          std::to_string(limits_.maxTotalBufferBytes) + " in all)";
+    return false;
+  }
+  std::ifstream in(resolved, std::ios::binary);
+  if (!in) {
+    why = "cannot be opened for reading";
+    return false;
+  }
+  out.resize(static_cast<std::size_t>(size));
+  in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
+    why = "read error (the file changed while it was read?)";
+    return false;
+  }
+  bytesRead_ += size;
+  return true;
+}
+
+bool FileGuard::readImageFile(const std::string& decodedUri, std::vector<unsigned char>& out,
+                              std::string& why) {
+  if (baseDirText_.empty()) {
+    why = "external files are not read for a glTF given in memory";
+    return false;
+  }
+  const fs::path resolved = resolve(decodedUri, why);
+  return !resolved.empty() && readCapped(resolved, out, why);
 }
 
 bool FileGuard::fileExists(const std::string& path, void* self) {
@@ -113,32 +159,13 @@ bool FileGuard::readWholeFile(std::vector<unsigned char>* out, std::string* err,
     if (err) *err = guard->refusal_;
     return false;
   }
-  std::error_code error;
-  const std::uintmax_t size = fs::file_size(resolved, error);
-  if (error || !fs::is_regular_file(resolved, error)) {
-    if (err) *err = "not a readable file";
+  std::string why;
+  if (!guard->readCapped(resolved, *out, why)) {
+    // Over a limit is a refusal (its message is the error); an unreadable file is tinygltf's.
+    if (why.find("over the limit") != std::string::npos) guard->refuse(path, why);
+    if (err) *err = why;
     return false;
   }
-  if (size > guard->limits_.maxFileBytes ||
-      guard->bytesRead_ + size > guard->limits_.maxTotalBufferBytes) {
-    guard->refuse(path, std::to_string(size) + " bytes is over the limit (" +
-                            std::to_string(guard->limits_.maxFileBytes) + " bytes a file, " +
-                            std::to_string(guard->limits_.maxTotalBufferBytes) + " in all)");
-    if (err) *err = guard->refusal_;
-    return false;
-  }
-  std::ifstream in(resolved, std::ios::binary);
-  if (!in) {
-    if (err) *err = "cannot be opened for reading";
-    return false;
-  }
-  out->resize(static_cast<std::size_t>(size));
-  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
-  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
-    if (err) *err = "read error (the file changed while it was read?)";
-    return false;
-  }
-  guard->bytesRead_ += size;
   return true;
 }
 

@@ -1,7 +1,7 @@
 // Every file a glTF makes Facet read goes through FileGuard: tinygltf's file-system callbacks
-// are pointed at it, so that an external buffer is opened only when its URI obeys uri_rules and
-// its real path (symbolic links resolved) lies inside an allowed root, and only up to the size
-// limits. Nothing is ever written.
+// are pointed at it, and the loader reads image files through readImageFile, so that an external
+// buffer or image is opened only when its URI obeys uri_rules and its real path (symbolic links
+// resolved) lies inside an allowed root, and only up to the size limits. Nothing is ever written.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +24,12 @@ class FileGuard {
   bool allowsParentSegments() const { return !allowedRoots_.empty(); }
   tinygltf::FsCallbacks callbacks();
 
+  // An image file named by a percent-decoded relative URI, under the same rules and limits as the
+  // buffers (its bytes count towards maxTotalBufferBytes). False, with the reason in `why`,
+  // when it may not or cannot be read.
+  bool readImageFile(const std::string& decodedUri, std::vector<unsigned char>& out,
+                     std::string& why);
+
   // The first path refused and why (empty when nothing was refused).
   const std::string& refusedPath() const { return refusedPath_; }
   const std::string& refusal() const { return refusal_; }
@@ -31,6 +37,11 @@ class FileGuard {
  private:
   // The resolved path of a file tinygltf asks for, or empty (and the refusal recorded).
   std::filesystem::path admit(const std::string& joined);
+  // The resolved path of a relative URI, or empty with the reason in `why`.
+  std::filesystem::path resolve(const std::string& relative, std::string& why) const;
+  // Reads a resolved file within the size limits; false with the reason in `why`.
+  bool readCapped(const std::filesystem::path& resolved, std::vector<unsigned char>& out,
+                  std::string& why);
   void refuse(const std::string& path, const std::string& why);
   bool insideAllowedRoot(const std::filesystem::path& resolved) const;
 

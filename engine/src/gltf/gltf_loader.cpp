@@ -1,6 +1,8 @@
 // glTF to Scene: the container and JSON are checked first (precheck.cpp), tinygltf parses with
-// Facet's file callbacks (file_guard.cpp) and an image loader that only records, and then every
-// accessor is bounds-checked here before a single element is read.
+// Facet's file callbacks (file_guard.cpp) and an image hook that only keeps the bytes of data
+// URIs, and then every accessor is bounds-checked here before a single element is read. The
+// images that drawn materials use are read and decoded last (textures.cpp); new vertex sets for
+// missing normals and mirroring nodes are made in remesh.cpp.
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -10,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -24,6 +27,8 @@
 #include "gltf/file_guard.hpp"
 #include "gltf/load_work.hpp"
 #include "gltf/precheck.hpp"
+#include "gltf/remesh.hpp"
+#include "gltf/textures.hpp"
 #include "gltf/tinygltf_config.hpp"
 #include "scene/scene_checks.hpp"
 
@@ -40,16 +45,19 @@ std::string at(const std::string& prefix, std::size_t index) {
   return prefix + "[" + std::to_string(index) + "]";
 }
 
-struct ImageRecord {
-  int index;
-  std::string mimeType;
-  int bytes;
-};
-
-// tinygltf's image hook: note that the image exists, never look at its bytes.
+// tinygltf's image hook: decodes nothing. The bytes of a base64 data URI (which tinygltf has
+// decoded into a temporary) are kept for the texture table; an image in a buffer view is read
+// from its buffer later, and tinygltf never opens an image file (TINYGLTF_NO_EXTERNAL_IMAGE).
 bool recordImage(tg::Image* image, const int index, std::string*, std::string*, int, int,
-                 const unsigned char*, int size, void* records) {
-  static_cast<std::vector<ImageRecord>*>(records)->push_back({index, image->mimeType, size});
+                 const unsigned char* bytes, int size, void* records) {
+  auto& embedded = *static_cast<std::vector<gltf::EmbeddedImage>*>(records);
+  if (index < 0 || image->bufferView >= 0 || bytes == nullptr || size <= 0) return true;
+  if (embedded.size() <= static_cast<std::size_t>(index))
+    embedded.resize(static_cast<std::size_t>(index) + 1);
+  gltf::EmbeddedImage& record = embedded[static_cast<std::size_t>(index)];
+  record.present = true;
+  record.mimeType = image->mimeType;
+  record.bytes.assign(bytes, bytes + size);
   return true;
 }
 
@@ -121,6 +129,8 @@ const char* modeName(int mode) {
 }
 
 // A checked window onto an accessor's elements: every byte it can reach is inside its buffer.
+// A sparse accessor's substituted elements come from `sparseValues`, found by binary search in
+// its strictly increasing `sparseIndices`.
 struct AccessorView {
   const std::uint8_t* data = nullptr;  // null: no buffer view, every element is zero
   std::size_t count = 0;
@@ -128,11 +138,26 @@ struct AccessorView {
   int componentType = 0;
   int components = 0;
   bool normalized = false;
+  std::vector<std::uint32_t> sparseIndices;
+  const std::uint8_t* sparseValues = nullptr;  // sparseIndices.size() tightly packed elements
 
-  double component(std::size_t element, int c) const {
-    if (!data) return 0.0;
-    const std::uint8_t* p =
-        data + element * stride + static_cast<std::size_t>(c) * componentBytes(componentType);
+  // The bytes of one element, or null for an element that is zero.
+  const std::uint8_t* element(std::size_t e) const {
+    if (!sparseIndices.empty()) {
+      const auto it = std::lower_bound(sparseIndices.begin(), sparseIndices.end(), e);
+      if (it != sparseIndices.end() && *it == e) {
+        const auto k = static_cast<std::size_t>(it - sparseIndices.begin());
+        return sparseValues + k * static_cast<std::size_t>(components) *
+                                  static_cast<std::size_t>(componentBytes(componentType));
+      }
+    }
+    return data ? data + e * stride : nullptr;
+  }
+
+  double component(std::size_t e, int c) const {
+    const std::uint8_t* base = element(e);
+    if (!base) return 0.0;
+    const std::uint8_t* p = base + static_cast<std::size_t>(c) * componentBytes(componentType);
     switch (componentType) {
       case TINYGLTF_COMPONENT_TYPE_FLOAT: {
         float f;
@@ -165,9 +190,9 @@ struct AccessorView {
         return 0.0;
     }
   }
-  std::uint32_t index(std::size_t element) const {
-    if (!data) return 0;
-    const std::uint8_t* p = data + element * stride;
+  std::uint32_t index(std::size_t e) const {
+    const std::uint8_t* p = element(e);
+    if (!p) return 0;
     switch (componentType) {
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
         return *p;
@@ -195,26 +220,124 @@ struct ConvertedPrimitive {
   int gltfMaterial = -1;
 };
 
-struct VertexKey {
-  std::uint32_t position;
-  std::array<std::uint32_t, 3> normal;
-  bool operator==(const VertexKey& other) const {
-    return position == other.position && normal == other.normal;
+// How an accessor's integer components must be flagged for one use.
+enum class Normalized {
+  Never,        // indices
+  ForIntegers,  // integer components must be normalized (colours, core texture coordinates)
+  Either,       // normalized or not (KHR_mesh_quantization's positions and texture coordinates)
+};
+
+// The types and component types one use of an accessor allows: glTF's own, and those that
+// KHR_mesh_quantization adds when the file uses it.
+struct AccessorRule {
+  std::vector<int> types;
+  std::vector<int> componentTypes;
+  Normalized normalized = Normalized::ForIntegers;
+  std::vector<int> quantizedComponentTypes;
+  Normalized quantizedNormalized = Normalized::Either;
+};
+
+constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
+constexpr int kUnsignedByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT;
+constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+constexpr int kUnsignedInt = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+
+const AccessorRule kPositionRule{{TINYGLTF_TYPE_VEC3},
+                                 {kFloat},
+                                 Normalized::ForIntegers,
+                                 {kByte, kUnsignedByte, kShort, kUnsignedShort},
+                                 Normalized::Either};
+const AccessorRule kNormalRule{{TINYGLTF_TYPE_VEC3},
+                               {kFloat},
+                               Normalized::ForIntegers,
+                               {kByte, kShort},
+                               Normalized::ForIntegers};
+const AccessorRule kTangentRule{{TINYGLTF_TYPE_VEC4},
+                                {kFloat},
+                                Normalized::ForIntegers,
+                                {kByte, kShort},
+                                Normalized::ForIntegers};
+const AccessorRule kTexcoordRule{{TINYGLTF_TYPE_VEC2},
+                                 {kFloat, kUnsignedByte, kUnsignedShort},
+                                 Normalized::ForIntegers,
+                                 {kByte, kUnsignedByte, kShort, kUnsignedShort},
+                                 Normalized::Either};
+const AccessorRule kColourRule{{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
+                               {kFloat, kUnsignedByte, kUnsignedShort},
+                               Normalized::ForIntegers,
+                               {},
+                               Normalized::Either};
+const AccessorRule kIndexRule{{TINYGLTF_TYPE_SCALAR},
+                              {kUnsignedByte, kUnsignedShort, kUnsignedInt},
+                              Normalized::Never,
+                              {},
+                              Normalized::Never};
+
+bool contains(const std::vector<int>& list, int value) {
+  return std::find(list.begin(), list.end(), value) != list.end();
+}
+
+bool normalizationAllowed(Normalized rule, int componentType, bool normalized) {
+  switch (rule) {
+    case Normalized::Never:
+      return !normalized;
+    case Normalized::ForIntegers:
+      return componentType == kFloat || normalized;
+    case Normalized::Either:
+      break;
+  }
+  return true;
+}
+
+// The material's textures as the file names them (before any primitive is known), and which
+// TEXCOORD sets they read.
+enum TextureSlot { kBaseColor, kMetallicRoughness, kNormal, kOcclusion, kEmissive, kSlotCount };
+
+struct MaterialPlan {
+  std::array<std::optional<gltf::TextureUse>, kSlotCount> uses;
+  std::array<std::string, kSlotCount> fields;
+  float normalScale = 1.0f;
+  float occlusionStrength = 1.0f;
+  bool readsSet(int set) const {
+    return std::any_of(uses.begin(), uses.end(),
+                       [&](const auto& use) { return use && use->texCoord == set; });
   }
 };
-struct VertexKeyHash {
-  std::size_t operator()(const VertexKey& key) const noexcept {
-    std::size_t hash = key.position * 0x9E3779B97F4A7C15ull;
-    for (std::uint32_t n : key.normal) hash = (hash ^ n) * 1099511628211ull;
-    return hash;
-  }
+
+// A material's factors, checked once.
+struct MaterialFactors {
+  glm::dvec4 base{1.0};
+  double metallic = 1.0;
+  double roughness = 1.0;
+  glm::dvec3 emissive{0.0};
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  double alphaCutoff = 0.5;
+  bool doubleSided = false;
 };
+
+// Smooth normals compare the faces around each position; past this many comparisons a
+// primitive is refused (a hostile file with every triangle at one point).
+constexpr std::uint64_t kSmoothWork = std::uint64_t{1} << 28;
 
 class Converter {
  public:
   Converter(const tg::Model& model, const std::string& source, const GltfOptions& options,
-            GltfModel& out, gltf::LoadWork& work)
-      : model_(model), source_(source), options_(options), out_(out), work_(work) {}
+            GltfModel& out, gltf::LoadWork& work, gltf::FileGuard& guard,
+            std::vector<gltf::EmbeddedImage>& embedded)
+      : model_(model),
+        source_(source),
+        options_(options),
+        out_(out),
+        work_(work),
+        textures_(model, source, options, guard, embedded,
+                  [this](const std::string& text) { warn(text); }) {
+    const auto uses = [&](const std::vector<std::string>& names) {
+      return std::find(names.begin(), names.end(), "KHR_mesh_quantization") != names.end();
+    };
+    quantization_ = uses(model.extensionsUsed) || uses(model.extensionsRequired);
+  }
 
   void run() {
     out_.nodes.resize(model_.nodes.size());
@@ -228,6 +351,7 @@ class Converter {
       throw InputError(source_, sceneField_, sceneValue_,
                        "the scene has no triangles to draw (no node with a triangle mesh)");
     }
+    textures_.decodeImages();
     for (int node : order) addNodeLight(node);
     chooseCamera(order);
     if (out_.scene.lights.empty() && options_.headlightWhenUnlit) addHeadlight();
@@ -382,31 +506,40 @@ class Converter {
 
   // ---- Accessors ------------------------------------------------------------------------------
 
-  AccessorView view(int accessorIndex, const std::string& usedAt, std::initializer_list<int> types,
-                    std::initializer_list<int> componentTypes, bool requireUnnormalized) const {
+  AccessorView view(int accessorIndex, const std::string& usedAt, const AccessorRule& rule) const {
     if (accessorIndex < 0 || static_cast<std::size_t>(accessorIndex) >= model_.accessors.size())
       fail(usedAt, std::to_string(accessorIndex), "no such accessor");
     const tg::Accessor& accessor = model_.accessors[static_cast<std::size_t>(accessorIndex)];
     const std::string field = at(std::string("accessors"), static_cast<std::size_t>(accessorIndex));
-    if (accessor.sparse.isSparse)
-      fail(at(field, "sparse"), "{...}", "sparse accessors are not supported");
-    if (std::find(types.begin(), types.end(), accessor.type) == types.end()) {
+    if (!contains(rule.types, accessor.type)) {
       std::string allowed;
-      for (int t : types) allowed += (allowed.empty() ? "" : " or ") + std::string(typeName(t));
+      for (int t : rule.types)
+        allowed += (allowed.empty() ? "" : " or ") + std::string(typeName(t));
       fail(at(field, "type"), typeName(accessor.type),
            "used as " + usedAt + ", which must be " + allowed);
     }
-    if (std::find(componentTypes.begin(), componentTypes.end(), accessor.componentType) ==
-        componentTypes.end()) {
-      fail(at(field, "componentType"), std::to_string(accessor.componentType),
-           "not a component type allowed for " + usedAt);
-    }
-    if (requireUnnormalized && accessor.normalized)
-      fail(at(field, "normalized"), "true", "not allowed for " + usedAt);
-    if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !accessor.normalized &&
-        !requireUnnormalized) {
-      fail(at(field, "normalized"), "false",
-           usedAt + " with integer components must be normalized");
+    const int type = accessor.componentType;
+    const bool core = contains(rule.componentTypes, type);
+    const bool quantized = contains(rule.quantizedComponentTypes, type);
+    const bool coreOk = core && normalizationAllowed(rule.normalized, type, accessor.normalized);
+    const bool quantizedOk =
+        quantization_ && quantized &&
+        normalizationAllowed(rule.quantizedNormalized, type, accessor.normalized);
+    if (!coreOk && !quantizedOk) {
+      if (!core && !quantized)
+        fail(at(field, "componentType"), std::to_string(type),
+             "not a component type allowed for " + usedAt);
+      if (!core && !quantization_)
+        fail(at(field, "componentType"), std::to_string(type),
+             "allowed for " + usedAt +
+                 " only with KHR_mesh_quantization, which the file does not use (extensionsUsed)");
+      const Normalized failed = core ? rule.normalized : rule.quantizedNormalized;
+      if (failed == Normalized::Never)
+        fail(at(field, "normalized"), "true", "not allowed for " + usedAt);
+      fail(
+          at(field, "normalized"), "false",
+          usedAt + " with integer components must be normalized" +
+              (quantized && !quantization_ ? " (or the file must use KHR_mesh_quantization)" : ""));
     }
     AccessorView v;
     v.count = accessor.count;
@@ -418,7 +551,9 @@ class Converter {
                                       static_cast<std::uint64_t>(componentBytes(v.componentType));
     if (accessor.bufferView < 0) {
       v.stride = static_cast<std::size_t>(elementSize);
-      return v;  // glTF: an accessor without a buffer view is all zeros
+      // glTF: an accessor without a buffer view is all zeros, but for its sparse elements.
+      if (accessor.sparse.isSparse) applySparse(accessor, field, elementSize, v);
+      return v;
     }
     if (static_cast<std::size_t>(accessor.bufferView) >= model_.bufferViews.size())
       fail(at(field, "bufferView"), std::to_string(accessor.bufferView), "no such buffer view");
@@ -430,12 +565,7 @@ class Converter {
     const std::vector<unsigned char>& data =
         model_.buffers[static_cast<std::size_t>(bv.buffer)].data;
     const std::uint64_t bufferSize = data.size();
-    if (bv.byteOffset > bufferSize || bv.byteLength > bufferSize - bv.byteOffset) {
-      fail(viewField,
-           "bytes " + std::to_string(bv.byteOffset) + " + " + std::to_string(bv.byteLength),
-           "past the end of buffer " + std::to_string(bv.buffer) + " (" +
-               std::to_string(bufferSize) + " bytes)");
-    }
+    checkViewInBuffer(bv, viewField, bufferSize);
     const std::uint64_t stride = bv.byteStride ? bv.byteStride : elementSize;
     if (stride < elementSize) {
       fail(at(viewField, "byteStride"), std::to_string(bv.byteStride),
@@ -456,7 +586,86 @@ class Converter {
     }
     v.data = data.data() + bv.byteOffset + offset;
     v.stride = static_cast<std::size_t>(stride);
+    if (accessor.sparse.isSparse) applySparse(accessor, field, elementSize, v);
     return v;
+  }
+
+  void checkViewInBuffer(const tg::BufferView& bv, const std::string& viewField,
+                         std::uint64_t bufferSize) const {
+    if (bv.byteOffset > bufferSize || bv.byteLength > bufferSize - bv.byteOffset) {
+      fail(viewField,
+           "bytes " + std::to_string(bv.byteOffset) + " + " + std::to_string(bv.byteLength),
+           "past the end of buffer " + std::to_string(bv.buffer) + " (" +
+               std::to_string(bufferSize) + " bytes)");
+    }
+  }
+
+  // `bytes` bytes from `offset` into buffer view `viewIndex`, all checked to lie inside it.
+  const std::uint8_t* sparseBytes(int viewIndex, std::uint64_t offset, std::uint64_t bytes,
+                                  const std::string& field) const {
+    if (viewIndex < 0 || static_cast<std::size_t>(viewIndex) >= model_.bufferViews.size())
+      fail(at(field, "bufferView"), std::to_string(viewIndex), "no such buffer view");
+    const tg::BufferView& bv = model_.bufferViews[static_cast<std::size_t>(viewIndex)];
+    const std::string viewField =
+        at(std::string("bufferViews"), static_cast<std::size_t>(viewIndex));
+    if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model_.buffers.size())
+      fail(at(viewField, "buffer"), std::to_string(bv.buffer), "no such buffer");
+    const std::vector<unsigned char>& data =
+        model_.buffers[static_cast<std::size_t>(bv.buffer)].data;
+    checkViewInBuffer(bv, viewField, data.size());
+    if (offset > bv.byteLength || bytes > bv.byteLength - offset)
+      fail(field, "offset " + std::to_string(offset) + ", " + std::to_string(bytes) + " bytes",
+           "reads past the end of buffer view " + std::to_string(viewIndex) + " (" +
+               std::to_string(bv.byteLength) + " bytes)");
+    return data.data() + bv.byteOffset + offset;
+  }
+
+  // glTF's sparse accessors: `count` strictly increasing element indices, each below the
+  // accessor's count, and as many tightly packed elements that replace those of the base.
+  void applySparse(const tg::Accessor& accessor, const std::string& field,
+                   std::uint64_t elementSize, AccessorView& v) const {
+    const auto& sparse = accessor.sparse;
+    const std::string sparseField = at(field, "sparse");
+    if (sparse.count < 1 || static_cast<std::size_t>(sparse.count) > accessor.count)
+      fail(at(sparseField, "count"), std::to_string(sparse.count),
+           "must be in [1, the accessor's count " + std::to_string(accessor.count) + "]");
+    const auto count = static_cast<std::uint64_t>(sparse.count);
+    const int indexType = sparse.indices.componentType;
+    if (indexType != kUnsignedByte && indexType != kUnsignedShort && indexType != kUnsignedInt)
+      fail(at(sparseField, "indices.componentType"), std::to_string(indexType),
+           "expected 5121, 5123 or 5125 (an unsigned integer type)");
+    if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+      fail(sparseField, "a negative byteOffset", "byte offsets must be >= 0");
+    const std::uint64_t indexBytes = static_cast<std::uint64_t>(componentBytes(indexType));
+    const std::uint8_t* indices = sparseBytes(sparse.indices.bufferView,
+                                              static_cast<std::uint64_t>(sparse.indices.byteOffset),
+                                              count * indexBytes, at(sparseField, "indices"));
+    v.sparseValues =
+        sparseBytes(sparse.values.bufferView, static_cast<std::uint64_t>(sparse.values.byteOffset),
+                    count * elementSize, at(sparseField, "values"));
+    v.sparseIndices.resize(static_cast<std::size_t>(count));
+    for (std::size_t k = 0; k < v.sparseIndices.size(); ++k) {
+      const std::uint8_t* p = indices + k * indexBytes;
+      std::uint32_t index = 0;
+      if (indexType == kUnsignedByte) {
+        index = *p;
+      } else if (indexType == kUnsignedShort) {
+        std::uint16_t u;
+        std::memcpy(&u, p, 2);
+        index = u;
+      } else {
+        std::memcpy(&index, p, 4);
+      }
+      if (index >= accessor.count)
+        fail(at(sparseField, "indices"),
+             "element " + std::to_string(k) + " = " + std::to_string(index),
+             "out of range for the accessor's " + std::to_string(accessor.count) + " elements");
+      if (k > 0 && index <= v.sparseIndices[k - 1])
+        fail(at(sparseField, "indices"),
+             "element " + std::to_string(k) + " = " + std::to_string(index),
+             "sparse indices must be strictly increasing");
+      v.sparseIndices[k] = index;
+    }
   }
 
   void spendVertices(std::uint64_t count, const std::string& field) {
@@ -468,13 +677,21 @@ class Converter {
     }
   }
 
-  std::vector<glm::vec3> readVec3(int accessorIndex, const std::string& usedAt) {
-    const AccessorView v =
-        view(accessorIndex, usedAt, {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
+  // The accessor's elements as N floats each (a VEC3 read into 4 gets w = 1), every value
+  // finite; `vertexCount` > 0: one per position.
+  template <int N>
+  std::vector<glm::vec<N, float>> readVectors(int accessorIndex, const std::string& usedAt,
+                                              const AccessorRule& rule, std::size_t vertexCount,
+                                              const char* what) {
+    const AccessorView v = view(accessorIndex, usedAt, rule);
+    if (vertexCount > 0 && v.count != vertexCount)
+      fail(usedAt, std::to_string(v.count) + " " + what,
+           "needs one per position (" + std::to_string(vertexCount) + ")");
     spendVertices(v.count, usedAt);
-    std::vector<glm::vec3> values(v.count);
+    std::vector<glm::vec<N, float>> values(v.count, glm::vec<N, float>(1.0f));
+    const int components = std::min(N, v.components);
     for (std::size_t e = 0; e < v.count; ++e) {
-      for (int c = 0; c < 3; ++c) {
+      for (int c = 0; c < components; ++c) {
         const double x = v.component(e, c);
         if (!std::isfinite(x) ||
             std::abs(x) > static_cast<double>(std::numeric_limits<float>::max()))
@@ -484,6 +701,36 @@ class Converter {
       }
     }
     return values;
+  }
+
+  std::vector<glm::vec4> readColours(int accessorIndex, const std::string& usedAt,
+                                     std::size_t vertexCount) {
+    std::vector<glm::vec4> colours =
+        readVectors<4>(accessorIndex, usedAt, kColourRule, vertexCount, "colours");
+    for (std::size_t e = 0; e < colours.size(); ++e) {
+      for (int k = 0; k < 4; ++k) {
+        if (colours[e][k] < 0.0f || colours[e][k] > 1.0f)
+          fail(at(std::string("accessors"), static_cast<std::size_t>(accessorIndex)),
+               "element " + std::to_string(e), "a colour component must be in [0, 1]");
+      }
+    }
+    return colours;
+  }
+
+  // TANGENT: xyz made unit length (a zero one stays zero: the shader then uses the normal), w
+  // reduced to its sign (glTF: +-1).
+  std::vector<glm::vec4> readTangents(int accessorIndex, const std::string& usedAt,
+                                      std::size_t vertexCount) {
+    std::vector<glm::vec4> tangents =
+        readVectors<4>(accessorIndex, usedAt, kTangentRule, vertexCount, "tangents");
+    for (glm::vec4& t : tangents) {
+      const glm::vec3 xyz(t);
+      const float length = glm::length(xyz);
+      const glm::vec3 unit =
+          length > 0.0f && std::isfinite(length) ? xyz / length : glm::vec3(0.0f);
+      t = glm::vec4(unit, t.w < 0.0f ? -1.0f : 1.0f);
+    }
+    return tangents;
   }
 
   // ---- Primitives ------------------------------------------------------------------------------
@@ -506,36 +753,61 @@ class Converter {
     auto result = std::make_unique<ConvertedPrimitive>();
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode < TINYGLTF_MODE_TRIANGLES || mode > TINYGLTF_MODE_TRIANGLE_FAN) {
-      fail(at(prefix, "mode"), std::to_string(mode) + " (" + modeName(mode) + ")",
-           "points and lines are not drawn: Facet renders triangles only");
+      warn(at(prefix, "mode") + " = " + std::to_string(mode) + " (" + modeName(mode) +
+           "): skipped: Facet draws triangles only");
+      return result;
+    }
+    if (prim.extensions.count("KHR_draco_mesh_compression")) {
+      // A file that only "uses" Draco keeps uncompressed accessors as a fallback; without them
+      // the positions would be all zeros.
+      const auto position = prim.attributes.find("POSITION");
+      if (position == prim.attributes.end() || position->second < 0 ||
+          static_cast<std::size_t>(position->second) >= model_.accessors.size() ||
+          model_.accessors[static_cast<std::size_t>(position->second)].bufferView < 0)
+        fail(at(prefix, "extensions.KHR_draco_mesh_compression"), "{...}",
+             "Draco-compressed meshes are not supported, and the primitive has no uncompressed "
+             "POSITION to fall back on");
+      warn(prefix +
+           ": KHR_draco_mesh_compression is not supported: its uncompressed accessors "
+           "are drawn");
     }
     if (!prim.targets.empty()) warn(prefix + ": morph targets are ignored");
     const auto position = prim.attributes.find("POSITION");
     if (position == prim.attributes.end())
       fail(at(prefix, "attributes.POSITION"), "(missing)", "a primitive needs positions");
-    const std::vector<glm::vec3> positions =
-        readVec3(position->second, at(prefix, "attributes.POSITION"));
+    Mesh source;
+    source.positions = readVectors<3>(position->second, at(prefix, "attributes.POSITION"),
+                                      kPositionRule, 0, "positions");
+    const std::size_t vertexCount = source.positions.size();
+    const auto attribute = [&](const char* name) {
+      const auto it = prim.attributes.find(name);
+      return it == prim.attributes.end() ? -1 : it->second;
+    };
+    if (const int normal = attribute("NORMAL"); normal >= 0)
+      source.normals = readVectors<3>(normal, at(prefix, "attributes.NORMAL"), kNormalRule,
+                                      vertexCount, "normals");
 
-    std::vector<glm::vec3> normals;
-    if (const auto normal = prim.attributes.find("NORMAL"); normal != prim.attributes.end()) {
-      normals = readVec3(normal->second, at(prefix, "attributes.NORMAL"));
-      if (normals.size() != positions.size())
-        fail(at(prefix, "attributes.NORMAL"), std::to_string(normals.size()) + " normals",
-             "needs one per position (" + std::to_string(positions.size()) + ")");
+    const MaterialPlan& plan = materialPlan(prim.material, prefix);
+    if (const int colour = attribute("COLOR_0"); colour >= 0)
+      source.colors = readColours(colour, at(prefix, "attributes.COLOR_0"), vertexCount);
+    // Texture coordinates and tangents only where a texture of the material reads them.
+    const std::array<int, 2> texcoord{attribute("TEXCOORD_0"), attribute("TEXCOORD_1")};
+    for (int set = 0; set < 2; ++set) {
+      if (texcoord[static_cast<std::size_t>(set)] < 0 || !plan.readsSet(set)) continue;
+      std::vector<glm::vec2>& out = set == 0 ? source.texcoords0 : source.texcoords1;
+      out = readVectors<2>(texcoord[static_cast<std::size_t>(set)],
+                           at(prefix, "attributes.TEXCOORD_" + std::to_string(set)), kTexcoordRule,
+                           vertexCount, "texture coordinates");
     }
-
-    glm::dvec4 colour(1.0);
-    if (const auto c0 = prim.attributes.find("COLOR_0"); c0 != prim.attributes.end())
-      colour = averageColour(c0->second, at(prefix, "attributes.COLOR_0"), positions.size());
+    // glTF: without normals, given tangents are ignored (flat normals get generated tangents).
+    if (const int tangent = attribute("TANGENT");
+        tangent >= 0 && plan.uses[kNormal] && !source.normals.empty())
+      source.tangents = readTangents(tangent, at(prefix, "attributes.TANGENT"), vertexCount);
 
     // The vertex indices of the draw order, then the triangle list.
     std::vector<std::uint32_t> order;
     if (prim.indices >= 0) {
-      const AccessorView v =
-          view(prim.indices, at(prefix, "indices"), {TINYGLTF_TYPE_SCALAR},
-               {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-               true);
+      const AccessorView v = view(prim.indices, at(prefix, "indices"), kIndexRule);
       indicesRead_ += v.count;
       if (indicesRead_ > 3 * options_.limits.maxTriangles + 2)
         fail(at(prefix, "indices"), std::to_string(v.count) + " indices",
@@ -544,16 +816,15 @@ class Converter {
       order.reserve(v.count);
       for (std::size_t e = 0; e < v.count; ++e) {
         order.push_back(v.index(e));
-        if (order[e] >= positions.size())
+        if (order[e] >= vertexCount)
           fail(at(std::string("accessors"), static_cast<std::size_t>(prim.indices)),
                "element " + std::to_string(e) + " = " + std::to_string(order[e]),
-               "index out of range for " + std::to_string(positions.size()) + " positions (" +
+               "index out of range for " + std::to_string(vertexCount) + " positions (" +
                    at(prefix, "indices") + ")");
       }
     } else {
-      order.reserve(positions.size());
-      for (std::size_t i = 0; i < positions.size(); ++i)
-        order.push_back(static_cast<std::uint32_t>(i));
+      order.reserve(vertexCount);
+      for (std::size_t i = 0; i < vertexCount; ++i) order.push_back(static_cast<std::uint32_t>(i));
     }
     std::vector<std::uint32_t> triangles;
     if (mode == TINYGLTF_MODE_TRIANGLES) {
@@ -579,162 +850,110 @@ class Converter {
                std::to_string(options_.limits.maxTriangles));
 
     result->gltfMaterial = prim.material;
-    const bool drawn = mapMaterial(prim.material, colour, prefix, *result);
+    const MaterialFactors& f = factors(prim.material, prefix);
+    const bool hasColours = !source.colors.empty();
+    // A surface material when a texture is left for this primitive or it has vertex colours.
+    std::shared_ptr<const SurfaceMaterial> surface;
+    if (plan.readsSet(0) || plan.readsSet(1) || hasColours) {
+      surface = surfaceMaterial(prim.material, plan, f, !source.texcoords0.empty(),
+                                !source.texcoords1.empty(), prefix);
+      if (!surface->textured() && !hasColours) surface = nullptr;
+    }
+    const bool perFragmentAlpha = surface && (surface->baseColor || hasColours);
+    const bool drawn = mapMaterial(f, surface, perFragmentAlpha, *result);
     if (!drawn || triangles.empty()) return result;
 
+    source.indices = std::move(triangles);
     Mesh mesh;
-    if (!normals.empty()) {
-      mesh.positions = positions;
-      mesh.normals = normals;
-      mesh.indices = std::move(triangles);
+    if (!source.normals.empty()) {
+      mesh = std::move(source);
     } else if (options_.missingNormals == GltfNormals::Smooth) {
-      mesh = smoothMesh(positions, triangles, prefix);
+      std::optional<Mesh> smooth =
+          gltf::smoothMesh(source, options_.creaseAngleDegrees, kSmoothWork);
+      if (!smooth)
+        fail(prefix, std::to_string(source.indices.size() / 3) + " triangles",
+             "too many triangles share a position for smooth normals; use flat normals");
+      mesh = std::move(*smooth);
     } else {
-      mesh = flatMesh(positions, triangles);
+      mesh = gltf::flatMesh(source);
     }
+    // A normal map needs tangents: the file's, or MikkTSpace's rule's (docs/GLTF.md).
+    if (surface && surface->normal && mesh.tangents.empty())
+      generateTangents(mesh, surface->normal->texCoord);
     result->mesh = std::make_shared<const Mesh>(std::move(mesh));
     return result;
   }
 
-  // The mesh reflected in x with its winding reversed: drawn under world * diag(-1, 1, 1) it
-  // covers what the original covers under a mirroring world, with counter-clockwise in front.
+  // The mesh reflected in x, made once per primitive (remesh.hpp).
   std::shared_ptr<const Mesh> mirroredMesh(int meshIndex, std::size_t p) {
     ConvertedPrimitive& converted = *primitives_[static_cast<std::size_t>(meshIndex)][p];
-    if (!converted.mirrored) {
-      Mesh mirrored = *converted.mesh;
-      for (glm::vec3& v : mirrored.positions) v.x = -v.x;
-      for (glm::vec3& n : mirrored.normals) n.x = -n.x;
-      for (std::size_t t = 0; t + 2 < mirrored.indices.size(); t += 3)
-        std::swap(mirrored.indices[t + 1], mirrored.indices[t + 2]);
-      converted.mirrored = std::make_shared<const Mesh>(std::move(mirrored));
-    }
+    if (!converted.mirrored)
+      converted.mirrored = std::make_shared<const Mesh>(gltf::mirroredMesh(*converted.mesh));
     return converted.mirrored;
-  }
-
-  // Facet's material is one per object, so COLOR_0 enters as the primitive's mean colour.
-  glm::dvec4 averageColour(int accessorIndex, const std::string& usedAt, std::size_t vertexCount) {
-    const AccessorView v =
-        view(accessorIndex, usedAt, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
-             {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-             false);
-    if (v.count != vertexCount)
-      fail(usedAt, std::to_string(v.count) + " colours",
-           "needs one per position (" + std::to_string(vertexCount) + ")");
-    spendVertices(v.count, usedAt);
-    glm::dvec4 sum(0.0), first(0.0);
-    bool varies = false;
-    for (std::size_t e = 0; e < v.count; ++e) {
-      glm::dvec4 c(1.0);
-      for (int k = 0; k < v.components; ++k) {
-        c[k] = v.component(e, k);
-        if (!std::isfinite(c[k]) || c[k] < 0.0 || c[k] > 1.0)
-          fail(at(std::string("accessors"), static_cast<std::size_t>(accessorIndex)),
-               "element " + std::to_string(e), "a colour component must be in [0, 1]");
-      }
-      if (e == 0) first = c;
-      varies = varies || glm::any(glm::greaterThan(glm::abs(c - first), glm::dvec4(0.5 / 255.0)));
-      sum += c;
-    }
-    if (varies)
-      warn(usedAt +
-           " varies across the primitive: its mean colour is used (per-vertex colour is not "
-           "supported)");
-    return sum / static_cast<double>(v.count);
-  }
-
-  static Mesh flatMesh(const std::vector<glm::vec3>& positions,
-                       const std::vector<std::uint32_t>& triangles) {
-    Mesh mesh;
-    mesh.positions.reserve(triangles.size());
-    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-      const glm::dvec3 a(positions[triangles[t]]), b(positions[triangles[t + 1]]),
-          c(positions[triangles[t + 2]]);
-      const glm::dvec3 cross = glm::cross(b - a, c - a);
-      const double length = glm::length(cross);
-      const glm::vec3 normal =
-          length > 0.0 && std::isfinite(length) ? glm::vec3(cross / length) : glm::vec3(0.0f);
-      for (int k = 0; k < 3; ++k) {
-        mesh.indices.push_back(static_cast<std::uint32_t>(mesh.positions.size()));
-        mesh.positions.push_back(positions[triangles[t + static_cast<std::size_t>(k)]]);
-        mesh.normals.push_back(normal);
-      }
-    }
-    return mesh;
-  }
-
-  // The lecture's vertex normal (the normalised sum of the unit normals of the faces around a
-  // vertex), over the faces that share the vertex's position and meet this corner's face at
-  // no more than the crease angle.
-  Mesh smoothMesh(const std::vector<glm::vec3>& positions,
-                  const std::vector<std::uint32_t>& triangles, const std::string& prefix) const {
-    // Weld equal positions (glTF files split vertices at seams and creases).
-    std::map<std::array<float, 3>, std::uint32_t> welded;
-    std::vector<std::uint32_t> weldOf(positions.size());
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-      const std::array<float, 3> key{positions[i].x, positions[i].y, positions[i].z};
-      weldOf[i] = welded.emplace(key, static_cast<std::uint32_t>(welded.size())).first->second;
-    }
-    const std::size_t faceCount = triangles.size() / 3;
-    std::vector<glm::dvec3> faceNormal(faceCount);
-    std::vector<std::vector<std::uint32_t>> facesAt(welded.size());
-    std::uint64_t work = 0;
-    for (std::size_t f = 0; f < faceCount; ++f) {
-      const glm::dvec3 a(positions[triangles[3 * f]]), b(positions[triangles[3 * f + 1]]),
-          c(positions[triangles[3 * f + 2]]);
-      const glm::dvec3 cross = glm::cross(b - a, c - a);
-      const double length = glm::length(cross);
-      faceNormal[f] = length > 0.0 && std::isfinite(length) ? cross / length : glm::dvec3(0.0);
-      for (int k = 0; k < 3; ++k) {
-        auto& list = facesAt[weldOf[triangles[3 * f + static_cast<std::size_t>(k)]]];
-        work += list.size();
-        list.push_back(static_cast<std::uint32_t>(f));
-      }
-    }
-    if (work > (std::uint64_t{1} << 28))
-      fail(prefix, std::to_string(faceCount) + " triangles",
-           "too many triangles share a position for smooth normals; use flat normals");
-    const double cosCrease =
-        std::cos(static_cast<double>(options_.creaseAngleDegrees) * std::numbers::pi / 180.0);
-    Mesh mesh;
-    std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertices;
-    for (std::size_t f = 0; f < faceCount; ++f) {
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t original = triangles[3 * f + static_cast<std::size_t>(k)];
-        glm::dvec3 sum(0.0);
-        for (std::uint32_t g : facesAt[weldOf[original]]) {
-          if (faceNormal[g] == glm::dvec3(0.0)) continue;
-          if (g == f || glm::dot(faceNormal[g], faceNormal[f]) >= cosCrease) sum += faceNormal[g];
-        }
-        const double length = glm::length(sum);
-        const glm::vec3 normal = length > 1e-12 ? glm::vec3(sum / length) : glm::vec3(0.0f);
-        VertexKey key{weldOf[original], {}};
-        std::memcpy(key.normal.data(), &normal, sizeof(normal));
-        auto [it, inserted] =
-            vertices.emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
-        if (inserted) {
-          mesh.positions.push_back(positions[original]);
-          mesh.normals.push_back(normal);
-        }
-        mesh.indices.push_back(it->second);
-      }
-    }
-    return mesh;
   }
 
   // ---- Materials ---------------------------------------------------------------------------
 
-  // Returns false when the primitive is not drawn (alphaMode MASK with alpha under the cut-off).
-  bool mapMaterial(int index, const glm::dvec4& colour, const std::string& usedAt,
-                   ConvertedPrimitive& out) {
+  const tg::Material& gltfMaterial(int index, const std::string& usedAt) const {
     static const tg::Material kDefault;
     if (index >= static_cast<int>(model_.materials.size()))
       fail(at(usedAt, "material"), std::to_string(index), "no such material");
-    const tg::Material& m =
-        index < 0 ? kDefault : model_.materials[static_cast<std::size_t>(index)];
-    const std::string field = index < 0
-                                  ? std::string("(default material)")
-                                  : at(std::string("materials"), static_cast<std::size_t>(index));
+    return index < 0 ? kDefault : model_.materials[static_cast<std::size_t>(index)];
+  }
+
+  static std::string materialField(int index) {
+    return index < 0 ? std::string("(default material)")
+                     : at(std::string("materials"), static_cast<std::size_t>(index));
+  }
+
+  // The material's textureInfos, parsed once per material.
+  const MaterialPlan& materialPlan(int index, const std::string& usedAt) {
+    const tg::Material& m = gltfMaterial(index, usedAt);
+    auto [it, inserted] = plans_.try_emplace(index);
+    if (!inserted) return it->second;
+    MaterialPlan& plan = it->second;
+    const std::string field = materialField(index);
+    const tg::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+    const auto use = [&](TextureSlot slot, const std::string& name, int texture, int texCoord,
+                         const tg::ExtensionMap& extensions) {
+      plan.fields[slot] = at(field, name);
+      plan.uses[slot] = textures_.use(texture, texCoord, extensions, plan.fields[slot]);
+    };
+    use(kBaseColor, "pbrMetallicRoughness.baseColorTexture", pbr.baseColorTexture.index,
+        pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions);
+    use(kMetallicRoughness, "pbrMetallicRoughness.metallicRoughnessTexture",
+        pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+        pbr.metallicRoughnessTexture.extensions);
+    use(kNormal, "normalTexture", m.normalTexture.index, m.normalTexture.texCoord,
+        m.normalTexture.extensions);
+    use(kOcclusion, "occlusionTexture", m.occlusionTexture.index, m.occlusionTexture.texCoord,
+        m.occlusionTexture.extensions);
+    use(kEmissive, "emissiveTexture", m.emissiveTexture.index, m.emissiveTexture.texCoord,
+        m.emissiveTexture.extensions);
+    if (plan.uses[kNormal]) {
+      const double scale = m.normalTexture.scale;
+      if (!std::isfinite(scale) || std::abs(scale) > 1e6)
+        fail(at(plan.fields[kNormal], "scale"), detail::numberText(scale),
+             "must be finite (at most 1e6)");
+      plan.normalScale = static_cast<float>(scale);
+    }
+    if (plan.uses[kOcclusion]) {
+      const double strength = m.occlusionTexture.strength;
+      if (!std::isfinite(strength) || strength < 0.0 || strength > 1.0)
+        fail(at(plan.fields[kOcclusion], "strength"), detail::numberText(strength),
+             "must be in [0, 1]");
+      plan.occlusionStrength = static_cast<float>(strength);
+    }
+    return plan;
+  }
+
+  // The material's factors, checked once per material.
+  const MaterialFactors& factors(int index, const std::string& usedAt) {
+    const tg::Material& m = gltfMaterial(index, usedAt);
+    auto [it, inserted] = factors_.try_emplace(index);
+    if (!inserted) return it->second;
+    MaterialFactors& f = it->second;
+    const std::string field = materialField(index);
     const tg::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
     auto unit = [&](double v, const std::string& name) {
       if (!std::isfinite(v) || v < 0.0 || v > 1.0)
@@ -744,22 +963,17 @@ class Converter {
     if (pbr.baseColorFactor.size() != 4)
       fail(at(field, "pbrMetallicRoughness.baseColorFactor"),
            std::to_string(pbr.baseColorFactor.size()) + " numbers", "expected 4");
-    glm::dvec4 base;
     for (int c = 0; c < 4; ++c)
-      base[c] = unit(pbr.baseColorFactor[static_cast<std::size_t>(c)],
-                     at(field, "pbrMetallicRoughness.baseColorFactor"));
-    base *= colour;
-    const double metallic =
-        unit(pbr.metallicFactor, at(field, "pbrMetallicRoughness.metallicFactor"));
-    const double roughness =
-        unit(pbr.roughnessFactor, at(field, "pbrMetallicRoughness.roughnessFactor"));
-    glm::dvec3 emissive(0.0);
+      f.base[c] = unit(pbr.baseColorFactor[static_cast<std::size_t>(c)],
+                       at(field, "pbrMetallicRoughness.baseColorFactor"));
+    f.metallic = unit(pbr.metallicFactor, at(field, "pbrMetallicRoughness.metallicFactor"));
+    f.roughness = unit(pbr.roughnessFactor, at(field, "pbrMetallicRoughness.roughnessFactor"));
     if (!m.emissiveFactor.empty()) {
       if (m.emissiveFactor.size() != 3)
         fail(at(field, "emissiveFactor"), std::to_string(m.emissiveFactor.size()) + " numbers",
              "expected 3");
       for (int c = 0; c < 3; ++c)
-        emissive[c] =
+        f.emissive[c] =
             unit(m.emissiveFactor[static_cast<std::size_t>(c)], at(field, "emissiveFactor"));
     }
     if (const auto strength = m.extensions.find("KHR_materials_emissive_strength");
@@ -769,39 +983,83 @@ class Converter {
       if (!std::isfinite(s) || s < 0.0)
         fail(at(field, "extensions.KHR_materials_emissive_strength.emissiveStrength"),
              detail::numberText(s), "must be >= 0");
-      emissive *= s;
-      if (glm::any(glm::greaterThan(emissive, glm::dvec3(1.0)))) {
+      f.emissive *= s;
+      if (glm::any(glm::greaterThan(f.emissive, glm::dvec3(1.0)))) {
         warn(field + ": emission over 1 is clamped to 1 (the lecture's colours are in [0, 1])");
-        emissive = glm::min(emissive, glm::dvec3(1.0));
+        f.emissive = glm::min(f.emissive, glm::dvec3(1.0));
       }
     }
-    if (pbr.baseColorTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0 ||
-        m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0 ||
-        m.emissiveTexture.index >= 0) {
-      texturedMaterials_.insert(index);
-    }
-
-    Material& material = out.material;
-    const glm::dvec3 diffuse = glm::dvec3(base) * (1.0 - metallic);
-    const glm::dvec3 specular = glm::mix(glm::dvec3(0.04), glm::dvec3(base), metallic);
-    material.diffuse = glm::vec4(glm::vec3(diffuse), 1.0f);
-    material.ambient = glm::vec4(glm::vec3(diffuse), 1.0f);
-    material.specular = glm::vec4(glm::vec3(specular), 1.0f);
-    material.emission = glm::vec4(glm::vec3(emissive), 1.0f);
-    material.shininess = shininessFromRoughness(static_cast<float>(roughness));
     if (m.alphaMode == "BLEND") {
-      material.diffuse.a = static_cast<float>(base.a);
+      f.alphaMode = AlphaMode::Blend;
     } else if (m.alphaMode == "MASK") {
       if (!std::isfinite(m.alphaCutoff) || m.alphaCutoff < 0.0)
         fail(at(field, "alphaCutoff"), detail::numberText(m.alphaCutoff), "must be >= 0");
-      // Without textures, alpha is one value per primitive: the whole primitive passes the
-      // cut-off or none of it does.
-      if (base.a < m.alphaCutoff) return false;
+      f.alphaMode = AlphaMode::Mask;
+      f.alphaCutoff = m.alphaCutoff;
     } else if (m.alphaMode != "OPAQUE") {
       fail(at(field, "alphaMode"), "\"" + m.alphaMode + "\"", "expected OPAQUE, MASK or BLEND");
     }
-    out.twoSided = m.doubleSided;
-    out.cull = m.doubleSided ? CullMode::None : CullMode::Back;
+    f.doubleSided = m.doubleSided;
+    return f;
+  }
+
+  // The surface material of glTF material `index` for a primitive with (or without) each
+  // TEXCOORD set, made once and shared: a texture whose set the primitive lacks is dropped.
+  std::shared_ptr<const SurfaceMaterial> surfaceMaterial(int index, const MaterialPlan& plan,
+                                                         const MaterialFactors& f, bool set0,
+                                                         bool set1, const std::string& usedAt) {
+    auto& cached = surfaces_[{index, (set0 ? 1 : 0) | (set1 ? 2 : 0)}];
+    if (cached) return cached;
+    auto surface = std::make_shared<SurfaceMaterial>();
+    surface->baseColorFactor = glm::vec4(f.base);
+    surface->metallicFactor = static_cast<float>(f.metallic);
+    surface->roughnessFactor = static_cast<float>(f.roughness);
+    surface->emissiveFactor = glm::vec3(f.emissive);
+    surface->normalScale = plan.normalScale;
+    surface->occlusionStrength = plan.occlusionStrength;
+    surface->alphaMode = f.alphaMode;
+    surface->alphaCutoff = static_cast<float>(f.alphaCutoff);
+    std::optional<TextureBinding>* slots[kSlotCount] = {
+        &surface->baseColor, &surface->metallicRoughness, &surface->normal, &surface->occlusion,
+        &surface->emissive};
+    for (int slot = 0; slot < kSlotCount; ++slot) {
+      const std::optional<gltf::TextureUse>& use = plan.uses[static_cast<std::size_t>(slot)];
+      if (!use) continue;
+      const std::string& field = plan.fields[static_cast<std::size_t>(slot)];
+      if (!(use->texCoord == 0 ? set0 : set1)) {
+        warn(field + " reads TEXCOORD_" + std::to_string(use->texCoord) + ", which " + usedAt +
+             " lacks: drawn without this texture");
+        continue;
+      }
+      *slots[slot] = textures_.bind(*use, field);
+    }
+    cached = std::move(surface);
+    return cached;
+  }
+
+  // The lecture's fields from the factors (docs/GLTF.md, "Materials"); with a surface material
+  // COLOR_0 is applied per fragment and not averaged in. Returns false when the primitive is
+  // not drawn: MASK with one alpha per primitive under the cut-off.
+  bool mapMaterial(const MaterialFactors& f, std::shared_ptr<const SurfaceMaterial> surface,
+                   bool perFragmentAlpha, ConvertedPrimitive& out) const {
+    const glm::dvec4 base = f.base;
+    Material& material = out.material;
+    const glm::dvec3 diffuse = glm::dvec3(base) * (1.0 - f.metallic);
+    const glm::dvec3 specular = glm::mix(glm::dvec3(0.04), glm::dvec3(base), f.metallic);
+    material.diffuse = glm::vec4(glm::vec3(diffuse), 1.0f);
+    material.ambient = glm::vec4(glm::vec3(diffuse), 1.0f);
+    material.specular = glm::vec4(glm::vec3(specular), 1.0f);
+    material.emission = glm::vec4(glm::vec3(f.emissive), 1.0f);
+    material.shininess = shininessFromRoughness(static_cast<float>(f.roughness));
+    material.surface = std::move(surface);
+    if (f.alphaMode == AlphaMode::Blend) {
+      material.diffuse.a = static_cast<float>(base.a);
+    } else if (f.alphaMode == AlphaMode::Mask && !perFragmentAlpha) {
+      // One alpha for the whole primitive: all of it passes the cut-off or none of it does.
+      if (base.a < f.alphaCutoff) return false;
+    }
+    out.twoSided = f.doubleSided;
+    out.cull = f.doubleSided ? CullMode::None : CullMode::Back;
     return true;
   }
 
@@ -1110,12 +1368,15 @@ class Converter {
   }
 
   void reportUnused() {
-    if (!texturedMaterials_.empty() || !model_.images.empty()) {
-      warn("textures are not supported: " + std::to_string(texturedMaterials_.size()) +
-           " material(s) drawn with their factors only; " + std::to_string(model_.images.size()) +
-           " image(s) recorded, none decoded");
-    }
     if (!model_.animations.empty()) warn("animations are ignored (the scene is drawn at rest)");
+    // Extensions the file uses that change nothing Facet reads (it draws without them).
+    static const std::set<std::string> kRead = {"KHR_lights_punctual",
+                                                "KHR_materials_emissive_strength",
+                                                "KHR_texture_transform", "KHR_mesh_quantization"};
+    std::string ignored;
+    for (const std::string& name : model_.extensionsUsed)
+      if (!kRead.count(name)) ignored += (ignored.empty() ? "" : ", ") + name;
+    if (!ignored.empty()) warn("extensions ignored (drawn without them): " + ignored);
   }
 
   const tg::Model& model_;
@@ -1127,7 +1388,11 @@ class Converter {
   std::string sceneField_ = "scenes";
   std::string sceneValue_ = "(none)";
   std::vector<std::vector<std::unique_ptr<ConvertedPrimitive>>> primitives_;
-  std::set<int> texturedMaterials_;
+  gltf::TextureTable textures_;
+  bool quantization_ = false;  // the file uses KHR_mesh_quantization
+  std::map<int, MaterialPlan> plans_;
+  std::map<int, MaterialFactors> factors_;
+  std::map<std::pair<int, int>, std::shared_ptr<const SurfaceMaterial>> surfaces_;
   std::uint64_t verticesRead_ = 0;
   std::uint64_t indicesRead_ = 0;
   std::uint64_t trianglesMade_ = 0;
@@ -1174,7 +1439,7 @@ GltfModel gltf::parseGltfCounted(const std::uint8_t* bytes, std::size_t size,
   }
 
   tg::TinyGLTF loader;
-  std::vector<ImageRecord> images;
+  std::vector<gltf::EmbeddedImage> images;
   loader.SetImageLoader(&recordImage, &images);
   loader.SetFsCallbacks(guard.callbacks());
   tg::Model model;
@@ -1196,7 +1461,7 @@ GltfModel gltf::parseGltfCounted(const std::uint8_t* bytes, std::size_t size,
   if (!loaded) throw InputError(source, "(document)", "", "glTF: " + trimmed(error));
   if (!warning.empty()) result.warnings.push_back(source + ": " + trimmed(warning));
 
-  Converter(model, source, options, result, counted).run();
+  Converter(model, source, options, result, counted, guard, images).run();
   return result;
 }
 

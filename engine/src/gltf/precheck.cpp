@@ -23,12 +23,24 @@ constexpr std::uint32_t kChunkJson = 0x4E4F534A;
 constexpr std::uint32_t kChunkBin = 0x004E4942;
 constexpr std::size_t kQuotedLength = 60;
 
-// Extensions that change nothing Facet draws, or that it implements; a file that requires any
-// other one is refused, as the glTF specification asks.
+// Extensions that Facet implements; a file that requires any other one is refused, as the glTF
+// specification asks.
 const std::string_view kSupportedRequiredExtensions[] = {
-    "KHR_lights_punctual", "KHR_materials_emissive_strength",
-    "KHR_texture_transform",  // textures are not drawn at all
+    "KHR_lights_punctual",
+    "KHR_materials_emissive_strength",
+    "KHR_texture_transform",
+    "KHR_mesh_quantization",
 };
+
+// Why a required extension that Facet lacks matters, for the ones real files require most.
+std::string unsupportedExtensionReason(const std::string& name) {
+  const std::string base = "a required extension that Facet does not implement";
+  if (name == "KHR_draco_mesh_compression") return base + " (Draco-compressed meshes)";
+  if (name == "EXT_meshopt_compression") return base + " (meshoptimizer-compressed buffers)";
+  if (name == "KHR_texture_basisu") return base + " (KTX2 / Basis Universal textures)";
+  if (name == "EXT_texture_webp") return base + " (WebP textures)";
+  return base;
+}
 
 std::uint32_t readU32(const std::uint8_t* p) {
   return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
@@ -206,7 +218,7 @@ class Checker {
       if (std::find(std::begin(kSupportedRequiredExtensions),
                     std::end(kSupportedRequiredExtensions),
                     text) == std::end(kSupportedRequiredExtensions)) {
-        fail(field, name, "a required extension that Facet does not implement");
+        fail(field, name, unsupportedExtensionReason(text));
       }
     }
   }
