@@ -375,6 +375,27 @@ std::string oneLine(std::string text) {
   return text.empty() ? "no reason given" : text;
 }
 
+// A PNG's chunks must all lie inside its bytes, up to IEND. A read past the end inside
+// OpenImageIO's PNG reader leaves by libpng's longjmp (leaking what was on the way), so
+// truncation is found here, before the module sees the bytes.
+std::optional<std::string> pngTruncation(const std::uint8_t* bytes, std::size_t size) {
+  std::size_t at = 8;  // the signature
+  for (;;) {
+    if (size - at < 12)
+      return "the PNG data is truncated: it ends (" + std::to_string(size) +
+             " bytes) before its IEND chunk";
+    const std::uint32_t length = static_cast<std::uint32_t>(bytes[at]) << 24 |
+                                 static_cast<std::uint32_t>(bytes[at + 1]) << 16 |
+                                 static_cast<std::uint32_t>(bytes[at + 2]) << 8 | bytes[at + 3];
+    const std::string type(reinterpret_cast<const char*>(bytes + at + 4), 4);
+    if (length > size - at - 12)
+      return "the PNG data is truncated: chunk " + std::to_string(at) + " needs " +
+             std::to_string(length + 12ull) + " bytes, " + std::to_string(size - at) + " remain";
+    at += 12 + static_cast<std::size_t>(length);
+    if (type == "IEND") return std::nullopt;
+  }
+}
+
 const char* moduleFormat(EncodedImageType type) {
   return type == EncodedImageType::Png ? "png" : "jpg";
 }
@@ -388,6 +409,9 @@ EncodedImageHeader headerOf(const std::uint8_t* bytes, std::size_t size,
       throw TextureDecodeError("not an image: the bytes are neither PNG nor JPEG");
     throw TextureDecodeError(std::string("a ") + toString(header.type) +
                              " image: only PNG and JPEG textures are read");
+  }
+  if (header.type == EncodedImageType::Png) {
+    if (const auto truncated = pngTruncation(bytes, size)) throw TextureDecodeError(*truncated);
   }
   memory.bytes = bytes;
   memory.size = size;

@@ -9,6 +9,13 @@
 #include "facet/gltf.hpp"
 #include "facet/scene_loader.hpp"
 
+// OpenImageIO's PNG and JPEG readers leave a corrupt file by libpng's and libjpeg's longjmp,
+// past the destructors of their own strings: leaks inside the library (not in Facet, whose
+// allocations never pass through it), which LeakSanitizer is told to ignore.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOpenImageIO.so\n";
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   facet::GltfOptions options;
   // Smaller caps than a user's, so that one input cannot take seconds or gigabytes.

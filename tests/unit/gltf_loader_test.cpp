@@ -952,14 +952,20 @@ TEST(Textures, ImagesThatAreNotPngOrJpegAreRefusedNamingTheField) {
                 "PNG and JPEG images are read" +
                 kUsedBy);
   const std::string png = pngTexture();
-  const std::string truncated = error({{"uri", pngUri(png.substr(0, png.size() - 20))}});
-  EXPECT_EQ(truncated.rfind("t.gltf: images[0].uri = \"data:image/png;base64,...\" (" +
-                                std::to_string(png.size() - 20) +
-                                " bytes): the PNG data cannot be decoded (truncated or corrupt): ",
-                            0),
+  EXPECT_EQ(error({{"uri", pngUri(png.substr(0, png.size() - 20))}}),
+            "t.gltf: images[0].uri = \"data:image/png;base64,...\" (" +
+                std::to_string(png.size() - 20) +
+                " bytes): the PNG data is truncated: chunk 33 needs 41 bytes, 33 remain" + kUsedBy);
+  // Whole chunks around broken compressed data: the decoder's own message.
+  std::string corrupt = png;
+  for (std::size_t i = 45; i < 60; ++i) corrupt[i] = '\x5a';
+  const std::string broken = error({{"uri", pngUri(corrupt)}});
+  EXPECT_EQ(broken.rfind("t.gltf: images[0].uri = \"data:image/png;base64,...\" (86 bytes): the "
+                         "PNG ",
+                         0),
             0u)
-      << truncated;
-  EXPECT_NE(truncated.find(kUsedBy), std::string::npos) << truncated;
+      << broken;
+  EXPECT_NE(broken.find(kUsedBy), std::string::npos) << broken;
   EXPECT_EQ(error({{"uri", pngUri(test::pngBytes(1, 1, 4, 8, {0, 0, 0, 0}, 0, 5))}})
                 .rfind("t.gltf: images[0].uri = \"data:image/png;base64,...\"", 0),
             0u);

@@ -229,11 +229,20 @@ TEST(TextureDecode, TruncatedOrCorruptDataIsATextureDecodeError) {
   std::vector<std::uint16_t> noise;
   for (int i = 0; i < 64 * 64 * 3; ++i) noise.push_back(static_cast<std::uint16_t>(i * 7 % 251));
   const std::string png = test::pngBytes(64, 64, 3, 8, noise);
-  EXPECT_EQ(decodeError(png.substr(0, png.size() / 2)).rfind("the PNG data cannot be decoded", 0),
-            0u)
-      << decodeError(png.substr(0, png.size() / 2));
-  EXPECT_EQ(decodeError(png.substr(0, 20)).rfind("the PNG header cannot be read", 0), 0u)
-      << decodeError(png.substr(0, 20));
+  // Cut anywhere: refused before the decoder reads past the end.
+  EXPECT_EQ(decodeError(png.substr(0, png.size() / 2)),
+            "the PNG data is truncated: chunk 33 needs " +
+                std::to_string(64 * (64 * 3 + 1) + 12 + 11) + " bytes, " +
+                std::to_string(png.size() / 2 - 33) + " remain");
+  EXPECT_EQ(decodeError(png.substr(0, 20)),
+            "the PNG data is truncated: chunk 8 needs 25 bytes, 12 remain");
+  EXPECT_EQ(decodeError(png.substr(0, png.size() - 12)), "the PNG data is truncated: it ends (" +
+                                                             std::to_string(png.size() - 12) +
+                                                             " bytes) before its IEND chunk");
+  // Whole chunks, but the compressed data inside is broken: the decoder says so.
+  std::string corrupt = png;
+  for (std::size_t i = 45; i < 60; ++i) corrupt[i] = '\x5a';
+  EXPECT_EQ(decodeError(corrupt).rfind("the PNG ", 0), 0u) << decodeError(corrupt);
   // A JPEG signature with nothing of a JPEG after it.
   EXPECT_EQ(decodeError(std::string("\xff\xd8\xff\xe0garbage garbage garbage", 26))
                 .rfind("the JPEG header cannot be read", 0),

@@ -31,7 +31,7 @@ enum class GltfNormals {
 
 struct GltfLimits {
   std::uint64_t maxFileBytes = 256ull << 20;         // the .gltf / .glb and each external buffer
-  std::uint64_t maxTotalBufferBytes = 512ull << 20;  // all buffers together
+  std::uint64_t maxTotalBufferBytes = 512ull << 20;  // all buffers and image files together
   std::size_t maxJsonDepth = 64;                     // nesting of the JSON
   std::size_t maxElements = 100000;  // entries of any one top-level array (nodes, accessors, ...)
   std::uint64_t maxVertices = 16u << 20;   // after conversion, all primitives together

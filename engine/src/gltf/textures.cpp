@@ -259,8 +259,11 @@ void TextureTable::locate(int index, Pending& pending) {
                                       ? &embedded_[static_cast<std::size_t>(index)]
                                       : nullptr;
   if (embedded) {
-    pending.value = "\"data:" + embedded->mimeType + ";base64,...\" (" +
-                    std::to_string(embedded->bytes.size()) + " bytes)";
+    // tinygltf keeps only the MIME type of the data URIs it decodes (not their text).
+    pending.value =
+        (embedded->mimeType.empty() ? std::string("a data URI")
+                                    : "\"data:" + embedded->mimeType + ";base64,...\"") +
+        " (" + std::to_string(embedded->bytes.size()) + " bytes)";
     pending.bytes = embedded->bytes.data();
     pending.size = embedded->bytes.size();
     return;
