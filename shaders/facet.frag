@@ -74,11 +74,14 @@ void main() {
   vec4 s = baseFactor * baseTexel * vertexColor;
   SurfacePoint m;
   metallic *= mrTexel.b;
-  m.kd = s.rgb * (1.0 - metallic);
+  // docs/GLTF.md, "Materials": F0 = k_s, the diffuse keeps what the Fresnel term leaves.
   m.ks = mix(vec3(0.04), s.rgb, metallic);
-  m.ka = m.kd * (1.0 + surfaceFactor[2].w * (occlusionTexel - 1.0));
+  m.kd = s.rgb * (1.0 - metallic) * (vec3(1.0) - m.ks);
+  m.ka = m.kd;
+  m.occlusion = 1.0 + surfaceFactor[2].w * (occlusionTexel - 1.0);
+  m.roughness = surfaceFactor[2].y * mrTexel.g;
   m.ke = emission;
-  m.shininess = shininessFromRoughness(surfaceFactor[2].y * mrTexel.g);
+  m.shininess = shininessFromRoughness(m.roughness);
   m.alpha = surfaceAlpha(s.a, cutoff);
   vec3 N = surfaceHas(SURFACE_NORMAL)
                ? perturbedNormal(eyeNormal, eyeTangent, normalTexel, surfaceFactor[2].z)

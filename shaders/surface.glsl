@@ -38,6 +38,18 @@ float shininessFromRoughness(float roughness) {
                                                     : max(2.0 / alpha2 - 2.0, 0.0);
 }
 
+// docs/GLTF.md, "Materials": the ambient light the specular lobe reflects, E_spec(N.V, r, k_s),
+// a fit to the GGX lobe's directional albedo; mu = max(N.V, 0) with the unit normal.
+vec3 ambientSpecular(vec3 ks, float roughness, float mu) {
+  float r = clamp(roughness, 0.0, 1.0);
+  float m = clamp(mu, 0.0, 1.0);
+  float lobe = 1.0 - 0.72 * definedPow(r, 2.3) * definedPow(m, 0.31);
+  float rim = definedPow(1.0 - m, 5.0) * definedPow(1.0 - r, 1.5);
+  return ks * lobe + (vec3(1.0) - ks) * rim;
+}
+// The highlight's normalisation: (beta + 2) / 8 is the GGX lobe's peak for every roughness.
+float specularNormalisation(float shininess) { return (shininess + 2.0) / 8.0; }
+
 #if defined(FACET_FRAGMENT_STAGE)
 layout(set = 2, binding = 0) uniform sampler2D baseColorTexture;
 layout(set = 2, binding = 1) uniform sampler2D metallicRoughnessTexture;
@@ -61,14 +73,24 @@ vec2 surfaceUv(uint k, vec4 texcoords) {
 // and diffuse term (rgb; a = k_d.a), and S, every specular term. The material is the object
 // block's, which the CPU fills with the factors' values and no emission for surface draws.
 void shadeSplit(vec3 P, vec3 rawN, bool back, out vec4 D, out vec3 S) {
-  vec3 d = constantTerm(back);
-  vec3 s = vec3(0.0);
-
   float n2 = dot(rawN, rawN);
   bool hasNormal = n2 >= ZERO_LENGTH2;
   vec3 N = rawN * inversesqrt(max(n2, ZERO_LENGTH2));
   float p2 = dot(P, P);
   vec3 V = p2 > 0.0 ? -P * inversesqrt(max(p2, 1e-30)) : vec3(0.0, 0.0, 1.0);
+
+  // The glTF lobe (docs/GLTF.md): k_a + E_spec in every ambient term, the highlight normalised.
+  // E_spec, the ambient the specular lobe reflects, is specular: it goes into S.
+  vec3 ks = materialSpecular(back).rgb;
+  float mu = hasNormal ? clamp(dot(N, V), 0.0, 1.0) : 0.0;
+  vec3 ka = materialAmbient(back).rgb;
+  vec3 lobeAmbient = ambientSpecular(ks, object.surface[2].y, mu);
+  float norm = specularNormalisation(shininess(0u, back));
+  vec3 ambientSum = frame.globalAmbient.rgb;
+  for (uint i = 0u; i < LIGHT_COUNT; ++i)
+    if (lightPlain(i)) ambientSum += frame.lights[i].ambient.rgb;
+  vec3 d = ka * ambientSum;
+  vec3 s = lobeAmbient * ambientSum;
 
   for (uint i = 0u; i < LIGHT_COUNT; ++i) {
     uint kind = lightKind(i);
@@ -106,7 +128,8 @@ void shadeSplit(vec3 P, vec3 rawN, bool back, out vec4 D, out vec3 S) {
         }
       }
     }
-    vec3 ambient = lightPlain(i) ? vec3(0.0) : ambientProduct(i, back);
+    vec3 lightAmbient = lightPlain(i) ? vec3(0.0) : frame.lights[i].ambient.rgb;
+    vec3 ambient = ka * lightAmbient;
     float ln = dot(L, N);
     vec3 diffuseTerm = ambient + (hasNormal ? max(ln, 0.0) : 0.0) * diffuseProduct(i, back);
     vec3 h = L + V;
@@ -114,9 +137,10 @@ void shadeSplit(vec3 P, vec3 rawN, bool back, out vec4 D, out vec3 S) {
     float nh = dot(N, h * inversesqrt(max(h2, ZERO_LENGTH2)));
     float highlight = definedPow(nh, shininess(i, back));
     bool lit = hasNormal && ln > 0.0 && h2 >= ZERO_LENGTH2;
-    vec3 specularTerm = (lit ? highlight : 0.0) * specularProduct(i, back);
+    vec3 specularTerm = (lit ? highlight * norm : 0.0) * specularProduct(i, back);
     d += atPoint ? ambient : att * spot * diffuseTerm;
-    s += atPoint ? vec3(0.0) : att * spot * specularTerm;
+    s += atPoint ? lobeAmbient * lightAmbient
+                 : att * spot * (specularTerm + lobeAmbient * lightAmbient);
   }
   D = vec4(clamp(d, 0.0, MAX_UNCLAMPED), materialAlpha(back));
   S = clamp(s, 0.0, MAX_UNCLAMPED);
@@ -130,7 +154,9 @@ void shadeSplit(vec3 P, vec3 rawN, bool back, out vec4 D, out vec3 S) {
 #if defined(FACET_FRAGMENT_STAGE)
 // The material at this fragment (Phong's per-fragment rule).
 struct SurfacePoint {
-  vec3 ka;
+  vec3 ka;  // before the glTF lobe's ambient and the occlusion
+  float occlusion;
+  float roughness;
   vec3 kd;
   vec3 ks;
   vec3 ke;
@@ -141,13 +167,17 @@ struct SurfacePoint {
 // The equation with the fragment's material. The light data are the packed slots (or the
 // blocks) of a unit material, so diffuseProduct(i) is I_d, constantTerm the ambient sum.
 vec4 shadeSurface(vec3 P, vec3 rawN, bool back, SurfacePoint m) {
-  vec3 color = m.ke + m.ka * constantTerm(back);
-
   float n2 = dot(rawN, rawN);
   bool hasNormal = n2 >= ZERO_LENGTH2;
   vec3 N = rawN * inversesqrt(max(n2, ZERO_LENGTH2));
   float p2 = dot(P, P);
   vec3 V = p2 > 0.0 ? -P * inversesqrt(max(p2, 1e-30)) : vec3(0.0, 0.0, 1.0);
+
+  // The glTF lobe (docs/GLTF.md): k_a + E_spec in every ambient term, the highlight normalised.
+  float mu = hasNormal ? clamp(dot(N, V), 0.0, 1.0) : 0.0;
+  vec3 ka = (m.ka + ambientSpecular(m.ks, m.roughness, mu)) * m.occlusion;
+  vec3 ks = m.ks * specularNormalisation(m.shininess);
+  vec3 color = m.ke + ka * constantTerm(back);
 
   for (uint i = 0u; i < LIGHT_COUNT; ++i) {
     uint kind = lightKind(i);
@@ -185,7 +215,7 @@ vec4 shadeSurface(vec3 P, vec3 rawN, bool back, SurfacePoint m) {
         }
       }
     }
-    vec3 ambient = lightPlain(i) ? vec3(0.0) : m.ka * ambientProduct(i, back);
+    vec3 ambient = lightPlain(i) ? vec3(0.0) : ka * ambientProduct(i, back);
     float ln = dot(L, N);
     vec3 term = ambient + (hasNormal ? max(ln, 0.0) : 0.0) * m.kd * diffuseProduct(i, back);
     vec3 h = L + V;
@@ -193,7 +223,7 @@ vec4 shadeSurface(vec3 P, vec3 rawN, bool back, SurfacePoint m) {
     float nh = dot(N, h * inversesqrt(max(h2, ZERO_LENGTH2)));
     float highlight = definedPow(nh, m.shininess);
     bool lit = hasNormal && ln > 0.0 && h2 >= ZERO_LENGTH2;
-    term += (lit ? highlight : 0.0) * m.ks * specularProduct(i, back);
+    term += (lit ? highlight : 0.0) * ks * specularProduct(i, back);
     color += atPoint ? ambient : att * spot * term;
   }
   return vec4(clamp(color, 0.0, MAX_UNCLAMPED), m.alpha);

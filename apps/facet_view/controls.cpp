@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <tuple>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -335,6 +336,14 @@ void Controls::apply(Action action) {
           m.shininess = m.shininess < 1.0f ? 1.0f : std::min(m.shininess * 2.0f, 8192.0f);
         else
           m.shininess = m.shininess <= 1.0f ? 0.0f : m.shininess * 0.5f;
+        if (m.surface) {
+          // A glTF material's shininess is its roughness (docs/GLTF.md): the roughness that
+          // gives the new shininess, shininess = 2 / r^4 - 2.
+          auto surface = std::make_shared<SurfaceMaterial>(*m.surface);
+          surface->roughnessFactor =
+              static_cast<float>(std::pow(2.0 / (static_cast<double>(m.shininess) + 2.0), 0.25));
+          m.surface = std::move(surface);
+        }
       };
       change(object.material);
       if (object.backMaterial) change(*object.backMaterial);
@@ -389,6 +398,13 @@ Scene Controls::drawnScene() const {
     if (translucent_[i]) {
       object.material.diffuse.a = 0.5f;
       if (object.backMaterial) object.backMaterial->diffuse.a = 0.5f;
+      if (object.material.surface) {
+        // A glTF material: blended, at half its base colour's alpha.
+        auto surface = std::make_shared<SurfaceMaterial>(*object.material.surface);
+        surface->alphaMode = AlphaMode::Blend;
+        surface->baseColorFactor.a *= 0.5f;
+        object.material.surface = std::move(surface);
+      }
     }
   }
   return drawn;

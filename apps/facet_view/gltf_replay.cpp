@@ -126,8 +126,8 @@ void describeMaterials(const GltfModel& loaded, const Scene& drawn, SceneModel& 
     const std::string why =
         objectLabel(drawn, i) + ": its material changed (shininess or " + "translucency), but ";
     if (before.material.surface) {
-      replay.problems.push_back(why + "it is a textured glTF material, which a scene file's " +
-                                "material cannot state");
+      replay.problems.push_back(why + "it is a glTF material (evaluated per fragment), which a " +
+                                "scene file's material cannot state");
     } else if (index < 0 || static_cast<std::size_t>(index) >= loaded.materialNames.size()) {
       replay.problems.push_back(
           why + "it is glTF's default material, which \"override_materials\" " + "cannot name");

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <numbers>
 #include <utility>
 
@@ -33,17 +34,29 @@ glm::quat aboutAxis(float degrees, glm::vec3 axis) {
   return glm::angleAxis(glm::radians(degrees), glm::normalize(axis));
 }
 
-// docs/GLTF.md, "Materials", written out again.
+// docs/GLTF.md, "Materials", written out again: the lecture's fields from the factors, and the
+// glTF material itself (every glTF material is a surface material, evaluated per fragment).
 Material mapped(const GltfPbr& p) {
   const glm::vec3 base(p.baseColor);
-  const glm::vec3 diffuse = base * (1.0f - p.metallic);
+  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base, p.metallic);
+  const glm::vec3 diffuse = base * (1.0f - p.metallic) * (glm::vec3(1.0f) - f0);
   Material m;
   m.diffuse = glm::vec4(diffuse, p.alphaMode == "BLEND" ? p.baseColor.a : 1.0f);
   m.ambient = glm::vec4(diffuse, 1.0f);
-  m.specular = glm::vec4(glm::mix(glm::vec3(0.04f), base, p.metallic), 1.0f);
+  m.specular = glm::vec4(f0, 1.0f);
   m.emission = glm::vec4(p.emissive, 1.0f);
   const double alpha = static_cast<double>(p.roughness) * static_cast<double>(p.roughness);
   m.shininess = static_cast<float>(std::min(2.0 / (alpha * alpha) - 2.0, 8192.0));
+  auto surface = std::make_shared<SurfaceMaterial>();
+  surface->baseColorFactor = p.baseColor;
+  surface->metallicFactor = p.metallic;
+  surface->roughnessFactor = p.roughness;
+  surface->emissiveFactor = p.emissive;
+  surface->alphaMode = p.alphaMode == "BLEND"  ? AlphaMode::Blend
+                       : p.alphaMode == "MASK" ? AlphaMode::Mask
+                                               : AlphaMode::Opaque;
+  surface->alphaCutoff = p.alphaCutoff;
+  m.surface = std::move(surface);
   return m;
 }
 

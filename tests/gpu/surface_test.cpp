@@ -68,10 +68,11 @@ std::shared_ptr<Mesh> texturedPlane(int divisions, bool colors = false) {
 Material factorMaterial(const SurfaceMaterial& s) {
   Material m;
   const glm::vec3 base(s.baseColorFactor);
-  const glm::vec3 diffuse = base * (1.0f - s.metallicFactor);
+  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base, s.metallicFactor);
+  const glm::vec3 diffuse = base * (1.0f - s.metallicFactor) * (glm::vec3(1.0f) - f0);
   m.diffuse = glm::vec4(diffuse, s.alphaMode == AlphaMode::Blend ? s.baseColorFactor.a : 1.0f);
   m.ambient = glm::vec4(diffuse, 1.0f);
-  m.specular = glm::vec4(glm::mix(glm::vec3(0.04f), base, s.metallicFactor), 1.0f);
+  m.specular = glm::vec4(f0, 1.0f);
   m.emission = glm::vec4(s.emissiveFactor, 1.0f);
   m.shininess = shininessFromRoughness(s.roughnessFactor);
   return m;
@@ -86,6 +87,7 @@ Scene planeScene(std::shared_ptr<const Mesh> mesh, const std::shared_ptr<Surface
   scene.camera.fovYDegrees = 50.0f;
   scene.globalAmbient = {0.15f, 0.15f, 0.15f, 1.0f};
   scene.lights.push_back(pointLight({0.6f, 1.5f, 0.8f}));
+  scene.lights.back().ambient = {0.2f, 0.2f, 0.2f, 1.0f};  // the surface, not the clamp, shows
   Object object;
   object.name = "plane";
   object.shape.kind = ShapeKind::Mesh;
@@ -193,9 +195,11 @@ TEST_F(PhongSurfaceTest, MetallicRoughnessTextureVariesTheHighlight) {
   s->baseColorFactor = {0.9f, 0.6f, 0.3f, 1.0f};
   s->metallicFactor = 1.0f;
   s->roughnessFactor = 1.0f;
-  // g roughness across u, b metallic across v.
+  // g roughness across u (0.39 .. 0.98: shininess up to 90, where float and double agree on
+  // the highlight's flanks; a mirror-like exponent turns 1 ulp into a visible step), b metallic
+  // across v.
   s->metallicRoughness = bind(
-      makeTexture(16, 16, [](int x, int y) { return glm::u8vec4(0, 40 + 12 * x, 16 * y, 255); }),
+      makeTexture(16, 16, [](int x, int y) { return glm::u8vec4(0, 100 + 10 * x, 16 * y, 255); }),
       TextureFilter::Linear);
   renderAndCompare(planeScene(texturedPlane(8), s), 128, 128, ShadingMethod::Phong);
 }

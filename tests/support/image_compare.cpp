@@ -56,9 +56,11 @@ Comparison compare(const Image& actual, const oracle::ReferenceImage& expected,
       const std::size_t i = static_cast<std::size_t>(y) * actual.width + x;
       double diff = 0.0;
       for (int c = 0; c < 4; ++c) {
-        const double d =
+        double d =
             std::abs(actual.channel(x, y, c) - expectedChannel(expected, i, c, actual.format)) *
             255.0;
+        // 8-bit values differ by whole steps: (a - b) / 255 * 255 may round to 2 + 1 ulp.
+        if (actual.format != OutputFormat::Rgba32F) d = std::round(d);
         diff = std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(diff, d);
       }
       if (edges[i]) {

@@ -507,6 +507,12 @@ TEST(Mapping, SpotExponentHalvesWhereGltfHalves) {
   EXPECT_NEAR(t * t, 0.5, 1e-12);
 }
 
+// docs/GLTF.md, "Materials": k_d = base (1 - m) (1 - F0), F0 = mix(0.04, base, m).
+float gltfDiffuse(float base, float metallic) {
+  const float f0 = 0.04f * (1.0f - metallic) + base * metallic;
+  return base * (1.0f - metallic) * (1.0f - f0);
+}
+
 TEST(Mapping, MaterialsFollowTheDocumentedRules) {
   Json document = triangleDocument(embedded());
   document["materials"] = Json::parse(R"([{"alphaMode": "BLEND", "emissiveFactor": [0.1, 0.2, 0.3],
@@ -514,9 +520,9 @@ TEST(Mapping, MaterialsFollowTheDocumentedRules) {
                              "roughnessFactor": 0.5}}])");
   document["meshes"][0]["primitives"][0]["material"] = 0;
   const Material m = parseText(document.dump()).scene.objects[0].material;
-  EXPECT_FLOAT_EQ(m.diffuse.r, 0.8f * 0.75f);
+  EXPECT_FLOAT_EQ(m.diffuse.r, gltfDiffuse(0.8f, 0.25f));
   EXPECT_FLOAT_EQ(m.diffuse.a, 0.5f);
-  EXPECT_FLOAT_EQ(m.ambient.g, 0.4f * 0.75f);
+  EXPECT_FLOAT_EQ(m.ambient.g, gltfDiffuse(0.4f, 0.25f));
   EXPECT_FLOAT_EQ(m.specular.r, 0.04f * 0.75f + 0.8f * 0.25f);
   EXPECT_FLOAT_EQ(m.emission.b, 0.3f);
   EXPECT_FLOAT_EQ(m.shininess, 30.0f);
@@ -756,7 +762,8 @@ TEST(Textures, ABaseColorTextureIsDecodedAndBoundWithGltfsDefaults) {
   EXPECT_TRUE(b.transform.identity());
   EXPECT_EQ(s.baseColorFactor, glm::vec4(0.5f, 1, 1, 1));
   // The lecture's fields from the factors alone.
-  EXPECT_EQ(o.material.diffuse, glm::vec4(0.5f, 1, 1, 1));
+  EXPECT_EQ(o.material.diffuse,
+            glm::vec4(gltfDiffuse(0.5f, 0.0f), gltfDiffuse(1, 0), gltfDiffuse(1, 0), 1));
   EXPECT_EQ(o.mesh->texcoords0, std::vector<glm::vec2>({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));
   EXPECT_TRUE(o.mesh->colors.empty());
   for (const std::string& w : model.warnings)
@@ -852,7 +859,7 @@ TEST(Textures, ATextureWhoseSetIsMissingOrPastOneIsDroppedWithAWarning) {
   Document d = texturedQuad();
   d.material()["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
   GltfModel model = parseText(d.text());
-  EXPECT_FALSE(model.scene.objects[0].material.surface);  // nothing left per fragment
+  EXPECT_FALSE(model.scene.objects[0].material.surface->baseColor);  // the texture is dropped
   EXPECT_TRUE(hasWarning(model,
                          "t.gltf: materials[0].pbrMetallicRoughness.baseColorTexture reads "
                          "TEXCOORD_1, which meshes[0].primitives[0] lacks: drawn without "
@@ -860,7 +867,7 @@ TEST(Textures, ATextureWhoseSetIsMissingOrPastOneIsDroppedWithAWarning) {
       << warningsOf(model);
   d.material()["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 2;
   model = parseText(d.text());
-  EXPECT_FALSE(model.scene.objects[0].material.surface);
+  EXPECT_FALSE(model.scene.objects[0].material.surface->baseColor);
   EXPECT_TRUE(hasWarning(model,
                          "t.gltf: materials[0].pbrMetallicRoughness.baseColorTexture."
                          "texCoord = 2: only TEXCOORD_0 and TEXCOORD_1 are read; drawn "
@@ -1009,7 +1016,7 @@ TEST(SurfaceMaterials, AlphaModesFollowTheRulesWithTextures) {
   d.material()["pbrMetallicRoughness"]["baseColorFactor"] = {0.8, 0.4, 0.2, 0.5};
   d.material()["pbrMetallicRoughness"]["metallicFactor"] = 0.25;
   Material m = parseText(d.text()).scene.objects[0].material;
-  EXPECT_FLOAT_EQ(m.diffuse.r, 0.8f * 0.75f);
+  EXPECT_FLOAT_EQ(m.diffuse.r, gltfDiffuse(0.8f, 0.25f));
   EXPECT_FLOAT_EQ(m.diffuse.a, 0.5f);
   EXPECT_FLOAT_EQ(m.specular.r, 0.04f * 0.75f + 0.8f * 0.25f);
   EXPECT_EQ(m.surface->alphaMode, AlphaMode::Blend);
@@ -1048,16 +1055,20 @@ TEST(SurfaceMaterials, VertexColoursArePerVertexNotAveraged) {
   EXPECT_FALSE(o.material.surface->textured());
   EXPECT_EQ(o.mesh->colors,
             std::vector<glm::vec4>({{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}}));
-  EXPECT_EQ(o.material.diffuse, glm::vec4(0.5f, 1, 1, 1));  // the factor alone
+  EXPECT_EQ(o.material.diffuse,  // the factor alone
+            glm::vec4(gltfDiffuse(0.5f, 0.0f), gltfDiffuse(1, 0), gltfDiffuse(1, 0), 1));
   for (const std::string& w : model.warnings) EXPECT_EQ(w.find("mean colour"), std::string::npos);
   // MASK with COLOR_0: alpha per fragment, drawn.
   d.material()["alphaMode"] = "MASK";
   d.material()["pbrMetallicRoughness"]["baseColorFactor"] = {1, 1, 1, 0.1};
   EXPECT_EQ(parseText(d.text()).scene.objects.size(), 1u);
-  // Without textures or colours there is no surface material: the lecture's equation exactly.
+  // Without textures or colours it is still a surface material (every glTF material is: the
+  // glTF mapping is evaluated per fragment), with nothing to sample.
   d.primitive()["attributes"].erase("COLOR_0");
   d.material()["alphaMode"] = "OPAQUE";
-  EXPECT_FALSE(parseText(d.text()).scene.objects[0].material.surface);
+  const Material plain = parseText(d.text()).scene.objects[0].material;
+  ASSERT_TRUE(plain.surface);
+  EXPECT_FALSE(plain.surface->textured());
 }
 
 // ---- Attributes, sparse accessors, quantization -------------------------------------------------

@@ -315,10 +315,17 @@ TEST(OracleTexture, PhongMaterialFromFactorsTexturesAndVertexColour) {
   const glm::dvec4 s = surfaceBaseColor(m, at);
   EXPECT_EQ(s, glm::dvec4(0.5, 0.5, 0.25, 0.75));
   const PointMaterial pm = surfacePhongMaterial(m, at, s);
-  // metallic 0.5 * 1, roughness 1 * 0; k_d = s (1 - 0.5); occlusion 1 + 0.5 (0 - 1) = 0.5.
-  EXPECT_EQ(pm.diffuse, glm::dvec3(0.25, 0.25, 0.125));
-  EXPECT_EQ(pm.ambient, glm::dvec3(0.125, 0.125, 0.0625));
-  EXPECT_EQ(pm.specular, glm::dvec3(0.02 + 0.25, 0.02 + 0.25, 0.02 + 0.125));
+  // metallic 0.5 * 1, roughness 1 * 0; F0 = k_s = mix(0.04, s, 0.5); k_d = s (1 - 0.5) (1 - F0);
+  // k_a = k_d, with the occlusion 1 + 0.5 (0 - 1) = 0.5 and roughness 0 in the glTF lobe.
+  const glm::dvec3 f0(0.02 + 0.25, 0.02 + 0.25, 0.02 + 0.125);
+  EXPECT_EQ(pm.specular, f0);
+  const glm::dvec3 kd = glm::dvec3(0.25, 0.25, 0.125) * (glm::dvec3(1.0) - f0);
+  EXPECT_NEAR(pm.diffuse.r, kd.r, 1e-12);
+  EXPECT_NEAR(pm.diffuse.b, kd.b, 1e-12);
+  EXPECT_EQ(pm.ambient, pm.diffuse);
+  ASSERT_TRUE(pm.gltf.has_value());
+  EXPECT_EQ(pm.gltf->occlusion, 0.5);
+  EXPECT_EQ(pm.gltf->roughness, 0.0);
   EXPECT_EQ(pm.emission, glm::dvec3(0.25, 0.5, 1.0));
   EXPECT_EQ(pm.shininess, kMaxGltfShininess);
   EXPECT_EQ(pm.alpha, 1.0);  // OPAQUE
@@ -405,9 +412,10 @@ TEST(OracleTexture, GouraudAndFlatModulateDAndSPerFragment) {
   EXPECT_FALSE(surfaceSplitColor(m, ds, at).has_value());  // 0.25 < 0.5
   // The lighting material: factors only, k_e = 0.
   const PointMaterial f = surfaceFactorMaterial(m);
-  EXPECT_NEAR(f.diffuse.r, 0.8 * 0.75, 1e-7);
+  const double f0r = 0.04 * 0.75 + 0.8 * 0.25;
+  EXPECT_NEAR(f.diffuse.r, 0.8 * 0.75 * (1.0 - f0r), 1e-7);
   EXPECT_EQ(f.ambient, f.diffuse);
-  EXPECT_NEAR(f.specular.r, 0.04 * 0.75 + 0.8 * 0.25, 1e-7);
+  EXPECT_NEAR(f.specular.r, f0r, 1e-7);
   EXPECT_EQ(f.emission, glm::dvec3(0.0));
   EXPECT_EQ(f.shininess, 0.0);  // roughness 1
 }
@@ -543,7 +551,8 @@ TEST(OracleTexture, BlendUsesTheBaseColourAlphaInTheTranslucentPass) {
 
 TEST(OracleTexture, VertexColourIsInterpolatedPerspectiveCorrect) {
   // Lit head-on by a white directional light with no specular and roughness 1: the pixel is
-  // k_d = COLOR_0 itself (metallic 0, base factor 1).
+  // k_d = COLOR_0 (1 - F0) (metallic 0, base factor 1, F0 = 0.04).
+  const double kd = 0.96;
   const auto lit = [](facet::Scene scene) {
     facet::Light light;
     light.position = {0.0f, 0.0f, 1.0f, 0.0f};
@@ -565,8 +574,8 @@ TEST(OracleTexture, VertexColourIsInterpolatedPerspectiveCorrect) {
     for (int x = 0; x < w; ++x) {
       const double u = (x + 0.5) / w;  // orthographic: linear in the screen
       const glm::dvec4 c = img.color[img.index(x, 7)];
-      EXPECT_NEAR(c.r, 1.0 - u, 1e-7) << facet::toString(method) << " x " << x;
-      EXPECT_NEAR(c.b, u, 1e-7) << facet::toString(method) << " x " << x;
+      EXPECT_NEAR(c.r, kd * (1.0 - u), 1e-7) << facet::toString(method) << " x " << x;
+      EXPECT_NEAR(c.b, kd * u, 1e-7) << facet::toString(method) << " x " << x;
     }
   }
 
@@ -595,7 +604,7 @@ TEST(OracleTexture, VertexColourIsInterpolatedPerspectiveCorrect) {
     const double t = (depth - 1.0) / 4.0;
     // The rasterizer snaps the vertices to 1/256 pixel, which moves t by up to about 1e-4 here;
     // interpolating linearly in the screen instead would be off by more than 0.1.
-    EXPECT_NEAR(img.color[p].b, t, 2e-4) << y;
+    EXPECT_NEAR(img.color[p].b, kd * t, 2e-4) << y;
     ++checked;
   }
   EXPECT_GT(checked, 10);
@@ -641,7 +650,8 @@ TEST(OracleTexture, NormalMapTiltsTheShadingNormalThroughTheTangentFrame) {
   scene.lights = {light};
   scene.objects.push_back(texturedObject(mesh, surface));
   const glm::dvec3 nt(1.0, 2.0 * 128.0 / 255.0 - 1.0, 1.0);
-  const double expected = nt.x / glm::length(nt);
+  const double kd = 0.96;  // base 1 (1 - F0), F0 = 0.04
+  const double expected = kd * nt.x / glm::length(nt);
   ReferenceImage img =
       renderReference(scene, 8, 8, facet::ShadingMethod::Phong, facet::OutputFormat::Rgba32F);
   EXPECT_NEAR(img.color[img.index(3, 3)].r, expected, 1e-12);
@@ -654,7 +664,7 @@ TEST(OracleTexture, NormalMapTiltsTheShadingNormalThroughTheTangentFrame) {
   EXPECT_NEAR(img.color[img.index(3, 3)].r, expected, 1e-12);
   scene.lights[0].position = {-1.0f, 0.0f, 0.0f, 0.0f};
   img = renderReference(scene, 8, 8, facet::ShadingMethod::Phong, facet::OutputFormat::Rgba32F);
-  EXPECT_NEAR(img.color[img.index(3, 3)].r, nt.y / glm::length(nt), 1e-12);  // B n_t.y . -X
+  EXPECT_NEAR(img.color[img.index(3, 3)].r, kd * nt.y / glm::length(nt), 1e-12);  // B n_t.y . -X
   scene.lights[0].position = {1.0f, 0.0f, 0.0f, 0.0f};
   // Without tangents the map cannot be applied: the flat normal, unlit by a light from +X.
   scene.objects[0].model = glm::mat4(1.0f);

@@ -132,7 +132,6 @@ TEST(GltfReplay, MethodCameraLightAndTheWholeModelMovedReplay) {
   controls.apply(Action::CycleMoveTarget);  // the object ...
   controls.drag(25.0, 0.0);                 // ... turns, carrying the light
   controls.pan(6.0, -4.0, 200);             // ... and moves
-  controls.apply(Action::ShininessUp);      // the ball's material
   controls.apply(Action::ToggleCulling);    // already culled: glTF's single-sided material
   const Scene drawn = controls.drawnScene();
   ASSERT_EQ(drawn.lights[0].attachment, LightAttachment::Node);
@@ -142,8 +141,7 @@ TEST(GltfReplay, MethodCameraLightAndTheWholeModelMovedReplay) {
   const SceneModel& model = description.models.models.at(0);
   EXPECT_EQ(model.method, ShadingMethod::Gouraud);
   EXPECT_NE(model.matrix, glm::mat4(1.0f));
-  ASSERT_EQ(model.overrideMaterials.size(), 1u);
-  EXPECT_EQ(model.overrideMaterials[0].first, "Red");
+  EXPECT_TRUE(model.overrideMaterials.empty());
   EXPECT_EQ(description.models.lightNodes.at(0), "tiny/ball");
 
   const Scene replayed = replay(v, drawn, dir);
@@ -195,14 +193,27 @@ TEST(GltfReplay, WhatAModelsEntryCannotSayIsRefusedNotWrittenWrong) {
     Controls controls(v.loaded.scene);  // the headlight rides on the box, by its node's name
     controls.apply(Action::NextObject);
     controls.apply(Action::CycleAttachment);
-    controls.apply(Action::ToggleTranslucent);  // the box, alone with its material
     const Scene drawn = controls.drawnScene();
     const GltfReplay description = describeGltfFrame(v.loaded, v.file, drawn, dir);
     ASSERT_TRUE(description.problems.empty()) << description.problems.front();
     EXPECT_EQ(description.models.lightNodes.at(0), "tiny/box");
-    const Scene replayed = replay(v, drawn, dir);
-    expectSameFrame(replayed, drawn, 1e-5);
-    EXPECT_EQ(replayed.objects[1].material.diffuse.a, 0.5f);
+    expectSameFrame(replay(v, drawn, dir), drawn, 1e-5);
+  }
+  {
+    // A glTF material's shininess or translucency (its roughness, its blended alpha) is nothing
+    // a scene file's material can say: no scene file, and the note says why.
+    Controls controls(v.loaded.scene);
+    controls.apply(Action::NextObject);
+    controls.apply(Action::ToggleTranslucent);
+    auto found = problems(controls);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_NE(found[0].find("glTF material"), std::string::npos) << found[0];
+    EXPECT_TRUE(controls.drawnScene().objects[1].translucent());
+    Controls shinier(v.loaded.scene);
+    shinier.apply(Action::ShininessUp);
+    found = problems(shinier);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_NE(found[0].find("glTF material"), std::string::npos) << found[0];
   }
 }
 

@@ -373,7 +373,7 @@ TEST_F(WindowTest, AGltfModelsScreenshotReplaysWithFacet) {
       "key m\ndrag 40 -20\n"          // the headlight swings round the target
       "key a\n"                       // ... and rides on the ball from now on
       "key m\ndrag 25 0\npan 6 -4\n"  // the ball (the whole model) turns and moves
-      "key ]\nscreenshot changed\n"   // its shininess doubled
+      "screenshot changed\n"
       "key t\nscreenshot two_sided\n",
       "--size 96x80 " + quoted(model.string()),
       [&](const std::filesystem::path&) { writeTinyModel(model); });

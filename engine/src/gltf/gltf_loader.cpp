@@ -852,13 +852,11 @@ class Converter {
     result->gltfMaterial = prim.material;
     const MaterialFactors& f = factors(prim.material, prefix);
     const bool hasColours = !source.colors.empty();
-    // A surface material when a texture is left for this primitive or it has vertex colours.
-    std::shared_ptr<const SurfaceMaterial> surface;
-    if (plan.readsSet(0) || plan.readsSet(1) || hasColours) {
-      surface = surfaceMaterial(prim.material, plan, f, !source.texcoords0.empty(),
-                                !source.texcoords1.empty(), prefix);
-      if (!surface->textured() && !hasColours) surface = nullptr;
-    }
+    // Every glTF material is a surface material: its textures and COLOR_0 apply per fragment,
+    // and its mapping onto the lecture's equation (docs/GLTF.md, "Materials") is the glTF one,
+    // which lecture materials never use.
+    const std::shared_ptr<const SurfaceMaterial> surface = surfaceMaterial(
+        prim.material, plan, f, !source.texcoords0.empty(), !source.texcoords1.empty(), prefix);
     const bool perFragmentAlpha = surface && (surface->baseColor || hasColours);
     const bool drawn = mapMaterial(f, surface, perFragmentAlpha, *result);
     if (!drawn || triangles.empty()) return result;
@@ -1044,8 +1042,9 @@ class Converter {
                    bool perFragmentAlpha, ConvertedPrimitive& out) const {
     const glm::dvec4 base = f.base;
     Material& material = out.material;
-    const glm::dvec3 diffuse = glm::dvec3(base) * (1.0 - f.metallic);
+    // F0 = k_s; the diffuse keeps what the Fresnel term leaves (docs/GLTF.md, "Materials").
     const glm::dvec3 specular = glm::mix(glm::dvec3(0.04), glm::dvec3(base), f.metallic);
+    const glm::dvec3 diffuse = glm::dvec3(base) * (1.0 - f.metallic) * (glm::dvec3(1.0) - specular);
     material.diffuse = glm::vec4(glm::vec3(diffuse), 1.0f);
     material.ambient = glm::vec4(glm::vec3(diffuse), 1.0f);
     material.specular = glm::vec4(glm::vec3(specular), 1.0f);
@@ -1358,9 +1357,16 @@ class Converter {
   }
 
   void addHeadlight() {
+    // A key light beside the camera: a point light up and to the right of the eye, as far from
+    // it as the eye is from the model's centre, so that flat faces shade across their width
+    // (a directional light gives a plane one colour).
     Light light;
     light.attachment = LightAttachment::Camera;
-    light.position = glm::vec4(glm::normalize(glm::vec3(0.3f, 0.5f, 1.0f)), 0.0f);
+    const auto [low, high] = bounds();
+    double distance = glm::length(glm::dvec3(out_.scene.camera.position) - (low + high) * 0.5);
+    if (!(distance > 0.0) || !std::isfinite(distance)) distance = 1.0;
+    light.position =
+        glm::vec4(glm::vec3(glm::normalize(glm::dvec3(0.3, 0.5, 1.0)) * distance), 1.0f);
     light.ambient = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     out_.scene.lights.push_back(light);
     out_.scene.globalAmbient = glm::vec4(0.1f, 0.1f, 0.1f, 1.0f);

@@ -3,6 +3,7 @@
 // caster both evaluate, exposed on its own so that unit tests can check hand-computed values.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -34,6 +35,14 @@ std::vector<EyeLight> eyeSpaceLights(const facet::Scene& scene);
 
 // The material at one point, in double precision: a facet::Material's constants, or what a
 // surface material (surface_material.hpp) gives at a fragment. `alpha` is the result's alpha.
+// glTF materials only (docs/GLTF.md, "Materials"): the highlight is normalised, times
+// (beta + 2) / 8, and the ambient terms use (k_a + E_spec(N.V, r, k_s)) * occlusion, E_spec the
+// ambient light the specular lobe reflects (shadeSplit counts E_spec's terms in S, the specular
+// part). Lecture materials have none of it.
+struct GltfLobe {
+  double roughness = 1.0;
+  double occlusion = 1.0;
+};
 struct PointMaterial {
   glm::dvec3 ambient{0.0};   // k_a
   glm::dvec3 diffuse{0.0};   // k_d
@@ -41,7 +50,11 @@ struct PointMaterial {
   glm::dvec3 emission{0.0};  // k_e
   double shininess = 0.0;    // beta
   double alpha = 1.0;
+  std::optional<GltfLobe> gltf;
 };
+// E_spec of docs/GLTF.md: k_s (1 - 0.72 r^2.3 mu^0.31) + (1 - k_s) (1 - mu)^5 (1 - r)^1.5,
+// mu = max(N.V, 0) with N the unit normal (0 for a zero normal).
+glm::dvec3 gltfAmbientSpecular(const glm::dvec3& ks, double roughness, double mu);
 // The material's constants as they are (floats widened exactly); alpha = k_d.a.
 PointMaterial pointMaterial(const facet::Material& m);
 

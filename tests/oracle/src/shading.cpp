@@ -167,7 +167,36 @@ glm::dvec3 bounded(const glm::dvec3& c) {
   return {bounded(c.r), bounded(c.g), bounded(c.b)};
 }
 
+// What a glTF lobe makes of `m` at this point (docs/GLTF.md, "Materials"): the material with
+// k_a times the occlusion and the highlight normalised, and, apart, the ambient the specular
+// lobe reflects, E_spec * occlusion (Phong adds it to k_a; Gouraud and Flat carry it in S).
+struct Lobe {
+  PointMaterial material;
+  glm::dvec3 ambientSpecular{0.0};
+};
+Lobe lobe(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& m) {
+  if (!m.gltf) return {m, glm::dvec3(0.0)};
+  const double nn = glm::dot(N, N);
+  glm::dvec3 V = normalizedOrZero(-P);
+  if (V == glm::dvec3(0.0)) V = glm::dvec3(0.0, 0.0, 1.0);
+  const double mu =
+      nn >= kZeroNormalSquared ? std::clamp(glm::dot(N / std::sqrt(nn), V), 0.0, 1.0) : 0.0;
+  Lobe out{m, gltfAmbientSpecular(m.specular, m.gltf->roughness, mu) * m.gltf->occlusion};
+  out.material.ambient = m.ambient * m.gltf->occlusion;
+  out.material.specular = m.specular * ((m.shininess + 2.0) / 8.0);
+  out.material.gltf.reset();
+  return out;
+}
+
 }  // namespace
+
+glm::dvec3 gltfAmbientSpecular(const glm::dvec3& ks, double roughness, double mu) {
+  const double r = std::clamp(roughness, 0.0, 1.0);
+  const double m = std::clamp(mu, 0.0, 1.0);
+  const double lobe = 1.0 - 0.72 * std::pow(r, 2.3) * std::pow(m, 0.31);
+  const double rim = std::pow(1.0 - m, 5.0) * std::pow(1.0 - r, 1.5);
+  return ks * lobe + (glm::dvec3(1.0) - ks) * rim;
+}
 
 PointMaterial pointMaterial(const facet::Material& m) {
   return {rgb(m.ambient),
@@ -178,8 +207,11 @@ PointMaterial pointMaterial(const facet::Material& m) {
           static_cast<double>(m.diffuse.a)};
 }
 
-glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& m,
+glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& given,
                           const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
+  Lobe l = lobe(P, N, given);
+  l.material.ambient += l.ambientSpecular;
+  const PointMaterial& m = l.material;
   glm::dvec3 color = m.emission + m.ambient * glm::dvec3(globalAmbient);
   forEachLightTerm(P, N, m, lights,
                    [&](std::optional<double> factor, const glm::dvec3& ambient,
@@ -200,7 +232,9 @@ glm::dvec4 shadeUnclamped(const glm::dvec3& P, const glm::dvec3& N, const facet:
   return shadeUnclamped(P, N, pointMaterial(m), lights, globalAmbient);
 }
 
-SplitLighting shadeSplit(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& m,
+namespace {
+
+SplitLighting splitTerms(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& m,
                          const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
   SplitLighting out{m.emission + m.ambient * glm::dvec3(globalAmbient), glm::dvec3(0.0)};
   forEachLightTerm(P, N, m, lights,
@@ -213,6 +247,21 @@ SplitLighting shadeSplit(const glm::dvec3& P, const glm::dvec3& N, const PointMa
                        out.specular += *factor * specular;
                      }
                    });
+  return out;
+}
+
+}  // namespace
+
+SplitLighting shadeSplit(const glm::dvec3& P, const glm::dvec3& N, const PointMaterial& given,
+                         const std::vector<EyeLight>& lights, const glm::dvec4& globalAmbient) {
+  const Lobe l = lobe(P, N, given);
+  SplitLighting out = splitTerms(P, N, l.material, lights, globalAmbient);
+  if (given.gltf) {
+    // The ambient the specular lobe reflects is specular: S, every ambient term with E_spec.
+    PointMaterial ambientOnly;
+    ambientOnly.ambient = l.ambientSpecular;
+    out.specular += splitTerms(P, N, ambientOnly, lights, globalAmbient).diffuse;
+  }
   return {bounded(out.diffuse), bounded(out.specular)};
 }
 

@@ -63,9 +63,11 @@ PointMaterial surfacePhongMaterial(const facet::SurfaceMaterial& m, const Surfac
   const glm::dvec3 base(s);
 
   PointMaterial out;
-  out.diffuse = base * (1.0 - metallic);
+  // docs/GLTF.md, "Materials": F0 = k_s; the diffuse keeps what the Fresnel term leaves.
   out.specular = mixVec(glm::dvec3(kDielectricSpecular), base, metallic);
-  out.ambient = out.diffuse * occlusion;
+  out.diffuse = base * (1.0 - metallic) * (glm::dvec3(1.0) - out.specular);
+  out.ambient = out.diffuse;
+  out.gltf = GltfLobe{roughness, occlusion};
   out.emission =
       toDouble(m.emissiveFactor) * glm::dvec3(sampleSurfaceTexture(m.emissive, at, true));
   out.shininess = gltfShininess(roughness);
@@ -99,9 +101,10 @@ PointMaterial surfaceFactorMaterial(const facet::SurfaceMaterial& m) {
   const glm::dvec3 base(toDouble(m.baseColorFactor));
   const double metallic = static_cast<double>(m.metallicFactor);
   PointMaterial out;
-  out.diffuse = base * (1.0 - metallic);
-  out.ambient = out.diffuse;
   out.specular = mixVec(glm::dvec3(kDielectricSpecular), base, metallic);
+  out.diffuse = base * (1.0 - metallic) * (glm::dvec3(1.0) - out.specular);
+  out.ambient = out.diffuse;
+  out.gltf = GltfLobe{static_cast<double>(m.roughnessFactor), 1.0};
   out.emission = glm::dvec3(0.0);
   out.shininess = gltfShininess(static_cast<double>(m.roughnessFactor));
   out.alpha = static_cast<double>(m.baseColorFactor.a);
