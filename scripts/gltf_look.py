@@ -134,8 +134,9 @@ def main():
     out = args.out or tempfile.mkdtemp(prefix="facet-look-")
     os.makedirs(out, exist_ok=True)
     rows = []
-    print("| model | object px | largest colour | distinct | white | lightness | hue | ok |")
-    print("|---|---:|---:|---:|---:|---:|---:|---|")
+    print("| model | object px | largest colour | distinct | white | lightness | hue | ok "
+          "| pyrender: largest colour, distinct, white, lightness, hue |")
+    print("|---|---:|---:|---:|---:|---:|---:|---|---|")
     failures = 0
     for model in args.models:
         name = os.path.splitext(os.path.basename(model))[0]
@@ -151,11 +152,15 @@ def main():
         m = measure(rgb)
         ok = passes(m, name)
         failures += 0 if ok else 1
+        ref = reference_image(model, args.size)
+        r = measure(ref) if ref is not None else None
+        other = (f"{r['largest']:.3f}, {r['distinct']}, {r['white']:.3f}, {r['lightness']:.3f}, "
+                 f"{r['hue']:.0f}" if r else "-")
         if m:
             print(f"| {name} | {m['pixels']} | {m['largest']:.3f} | {m['distinct']} | "
                   f"{m['white']:.3f} | {m['lightness']:.3f} | {m['hue']:.0f} | "
-                  f"{'yes' if ok else 'NO'} |")
-        rows.append((name, rgb, reference_image(model, args.size)))
+                  f"{'yes' if ok else 'NO'} | {other} |")
+        rows.append((name, rgb, ref))
     if args.sheet and rows:
         tile = 192
         sheet = Image.new("RGB", (2 * tile * 3, tile * ((len(rows) + 2) // 3) + 0), (40, 40, 40))
