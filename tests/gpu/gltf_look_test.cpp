@@ -153,3 +153,40 @@ TEST_F(GpuTest, DuckHasItsTexturesHue) {
 
 }  // namespace
 }  // namespace facet::test
+
+namespace facet::test {
+namespace {
+
+// The real files through the whole path, device against the CPU reference (which decodes
+// nothing itself but samples the decoded images with its own code): textures minified and
+// magnified, generated tangents, vertex colours, the alpha modes.
+class SampleModelMatchesTheReference : public GpuTestWithParam<std::string> {};
+
+// The interior tolerance is the suite's (all within 8/255) except for the share within 2/255:
+// 99.5% instead of 99.9%. Where a minified texture has a sharp edge (VertexColorTest's text and
+// check marks: 37 of 22,171 pixels, at most 5/255), the device's level of detail comes from a
+// 2 x 2 quad's differences and lavapipe's fast log2, the reference's from exact per-pixel
+// derivatives (tests/oracle/README.md), and the two may blend a neighbouring level a little
+// differently; on smooth textures they agree to the suite's own figure (surface_test.cpp).
+TEST_P(SampleModelMatchesTheReference, AtTheSuitesTolerance) {
+  const fs::path path = sampleModel(GetParam());
+  ASSERT_TRUE(fs::exists(path)) << path;
+  const GltfModel model = loadGltf(path);
+  const Image image = render(model.scene, 160, 160, std::nullopt, OutputFormat::Rgba8Srgb);
+  Tolerance minified;
+  minified.interiorShareClose = 0.995;
+  EXPECT_TRUE(matchesReference(
+      image, oracle::renderReference(model.scene, 160, 160, std::nullopt, OutputFormat::Rgba8Srgb),
+      minified));
+}
+
+INSTANTIATE_TEST_SUITE_P(SampleModels, SampleModelMatchesTheReference,
+                         ::testing::Values("Duck/Duck.glb", "BoxVertexColors/BoxVertexColors.glb",
+                                           "TextureCoordinateTest/TextureCoordinateTest.glb",
+                                           "VertexColorTest/VertexColorTest.glb",
+                                           "TwoSidedPlane/TwoSidedPlane.gltf",
+                                           "OrientationTest/OrientationTest.glb"),
+                         modelName);
+
+}  // namespace
+}  // namespace facet::test
