@@ -21,6 +21,17 @@ namespace {
 bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
+// A coordinate beyond this would overflow float in a squared length (|v|^2 of a vector with
+// components up to 1e18 is at most 3e36, under FLT_MAX = 3.4e38): refused, not rendered wrong.
+constexpr float kMaxCoordinate = 1e18f;
+bool withinCoordinateBound(const glm::vec3& v) {
+  return std::abs(v.x) <= kMaxCoordinate && std::abs(v.y) <= kMaxCoordinate &&
+         std::abs(v.z) <= kMaxCoordinate;
+}
+const char* const kCoordinateBoundText =
+    "each coordinate must be at most 1e18 in magnitude (its squared length would overflow "
+    "float)";
+
 bool finite(const glm::vec4& v) {
   return finite(glm::vec3(v)) && std::isfinite(v.w);
 }
@@ -131,6 +142,9 @@ void checkModelMatrix(const glm::mat4& model, const std::string& source, const s
                        "must be finite");
     }
   }
+  if (!withinCoordinateBound(glm::vec3(model[3])))
+    throw InputError(source, field, "translation " + vectorText(glm::vec3(model[3])),
+                     kCoordinateBoundText);
   if (model[0][3] != 0.0f || model[1][3] != 0.0f || model[2][3] != 0.0f || model[3][3] != 1.0f) {
     throw InputError(
         source, field,
@@ -167,10 +181,19 @@ void checkCamera(const Camera& camera, const std::string& source, const std::str
   if (!finite(camera.target)) {
     throw InputError(source, join(prefix, "target"), vectorText(camera.target), "must be finite");
   }
+  if (!withinCoordinateBound(camera.position))
+    throw InputError(source, join(prefix, "position"), vectorText(camera.position),
+                     kCoordinateBoundText);
+  if (!withinCoordinateBound(camera.target))
+    throw InputError(source, join(prefix, "target"), vectorText(camera.target),
+                     kCoordinateBoundText);
+  // Relative to the scene's own size (the camera's distance from the origin), so that a scene
+  // of a few nanometres is as good as one of a few metres; the difference must only survive
+  // float precision, and a camera at the origin looking at the origin is refused.
   const glm::dvec3 forward = glm::dvec3(camera.target) - glm::dvec3(camera.position);
-  const double scale = std::max({1.0, static_cast<double>(glm::length(camera.position)),
-                                 static_cast<double>(glm::length(camera.target))});
-  if (!(glm::length(forward) > 1e-6 * scale)) {
+  const double scale =
+      std::max(glm::length(glm::dvec3(camera.position)), glm::length(glm::dvec3(camera.target)));
+  if (!(glm::length(forward) > 1e-6 * scale) || !(glm::length(forward) > 0.0)) {
     throw InputError(source, join(prefix, "target"), vectorText(camera.target),
                      "must differ from the camera position " + vectorText(camera.position));
   }
@@ -211,6 +234,9 @@ void checkLight(const Light& light, std::size_t objectCount, const std::string& 
     throw InputError(source, join(prefix, "position"), vectorText(light.position),
                      "must be finite");
   }
+  if (!withinCoordinateBound(glm::vec3(light.position)))
+    throw InputError(source, join(prefix, "position"), vectorText(light.position),
+                     kCoordinateBoundText);
   if (light.position.w != 0.0f && light.position.w != 1.0f) {
     throw InputError(source, join(prefix, "position"), vectorText(light.position),
                      "w must be 1 (a point or spot light) or 0 (a directional light)");
@@ -301,6 +327,9 @@ void checkMesh(const std::shared_ptr<const Mesh>& mesh, const std::string& sourc
       throw InputError(source, field, "vertex " + std::to_string(v),
                        "positions and normals must be finite");
     }
+    if (!detail::withinCoordinateBound(p))
+      throw InputError(source, field, "vertex " + std::to_string(v) + " = " + detail::vectorText(p),
+                       detail::kCoordinateBoundText);
   }
 }
 
