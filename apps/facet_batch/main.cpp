@@ -50,6 +50,8 @@ options:
       --list               print this shard's jobs (index and output) and exit; no device needed
   -j, --writers N          threads that encode and write images (default: one per CPU)
       --frames-in-flight N frames rendering at once, 1..8 (default 3)
+      --anisotropy N       textures' most anisotropic filtering, 1 (off) .. 16 (default: 8 on
+                           GPUs, off on CPU devices, where it halves a textured frame's rate)
       --shader-cache DIR   Mesa's shader cache folder (default: $MESA_SHADER_CACHE_DIR if set,
                            else $XDG_CACHE_HOME/facet/shader-cache or ~/.cache/facet/shader-cache)
   -d, --device SEL         Vulkan device by index or name substring (default: $FACET_DEVICE,
@@ -84,6 +86,7 @@ struct Options {
   facet::batch::Measure measure = facet::batch::Measure::Nothing;
   int writers = 0;
   int framesInFlight = 3;
+  float maxAnisotropy = 0.0f;
   std::string device;
   bool validation = false;
   std::string progress = "auto";
@@ -120,6 +123,8 @@ Options parse(int argc, char** argv) {
       o.list = true;
     } else if (arg == "-j" || arg == "--writers") {
       o.writers = static_cast<int>(parseInteger(arg, value(), 1, 256));
+    } else if (arg == "--anisotropy") {
+      o.maxAnisotropy = static_cast<float>(parseInteger(arg, value(), 1, 16));
     } else if (arg == "--frames-in-flight") {
       o.framesInFlight = static_cast<int>(parseInteger(arg, value(), 1, facet::kMaxFramesInFlight));
     } else if (arg == "--shader-cache") {
@@ -227,6 +232,7 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
                            ? options.writers
                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   runOptions.framesInFlight = options.framesInFlight;
+  runOptions.maxAnisotropy = options.maxAnisotropy;
   runOptions.overwrite = options.overwrite;
   runOptions.measure = options.measure;
   runOptions.validation = options.validation;

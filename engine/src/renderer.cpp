@@ -246,7 +246,9 @@ struct Renderer::Impl {
         flatStrategy(resolve(options.flatStrategy, context)),
         // The geometry stage wherever the device has it: flat textured surfaces always use it.
         pipelines(context, context.geometryShaderEnabled()),
-        surfaces(context, pipelines.surfaceSetLayout(), options.maxAnisotropy) {
+        surfaces(context, pipelines.surfaceSetLayout(),
+                 options.maxAnisotropy > 0.0f ? options.maxAnisotropy
+                                              : (context.isCpuDevice() ? 1.0f : 8.0f)) {
     if (options.keepAllocatorMemory) keepAllocatorMemory();
     if (options.framesInFlight < 1 || options.framesInFlight > kMaxFramesInFlight)
       throw InputError("<renderer options>", "framesInFlight",

@@ -5,6 +5,8 @@
 // the rule it checks; the glTF files that carry the same data are tests/gpu/gltf_test.cpp's.
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -253,6 +255,38 @@ TEST_F(PhongSurfaceTest, TextureTransformAndSecondTexcoordSet) {
   auto mesh = texturedPlane(8);
   for (const glm::vec2& uv : mesh->texcoords0) mesh->texcoords1.emplace_back(uv.y, uv.x);
   renderAndCompare(planeScene(mesh, s), 128, 128, ShadingMethod::Phong);
+}
+
+// Anisotropic filtering, where the device has it: a renderer of its own with it on, the same
+// scene, no validation message, and an image close to the isotropic one (it differs only where
+// the texture is minified at a grazing angle).
+TEST_F(PhongSurfaceTest, AnisotropicFilteringDrawsCleanly) {
+  std::vector<std::string> messages;
+  RendererOptions options;
+  options.validation = true;
+  options.maxAnisotropy = 16.0f;
+  options.onValidationMessage = [&](const std::string& m) { messages.push_back(m); };
+  Image sharp;
+  {
+    Renderer anisotropic(options);
+    auto s = dielectric();
+    s->baseColor = bind(checker(64, 64, 2), TextureFilter::Linear);
+    RenderSettings settings;
+    settings.width = 96;
+    settings.height = 96;
+    Scene scene = planeScene(texturedPlane(8), s, {0.0f, 0.4f, 2.2f});
+    sharp = anisotropic.render(scene, settings);
+    const Image plain = render(scene, 96, 96);
+    int close = 0;
+    for (int y = 0; y < 96; ++y)
+      for (int x = 0; x < 96; ++x) {
+        const Rgba8 a = pixel(sharp, x, y);
+        const Rgba8 b = pixel(plain, x, y);
+        close += std::abs(a.r - b.r) <= 8 && std::abs(a.g - b.g) <= 8 && std::abs(a.b - b.b) <= 8;
+      }
+    EXPECT_GT(close, 96 * 96 / 2);
+  }
+  EXPECT_TRUE(messages.empty()) << messages.front();
 }
 
 // Lecture materials draw with no surface modules at all: a scene file's image cannot change.

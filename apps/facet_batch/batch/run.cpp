@@ -236,6 +236,7 @@ RunResult runJobs(const JobList& list, const std::vector<const Job*>& jobs,
   rendererOptions.device = options.device;
   rendererOptions.validation = options.validation;
   rendererOptions.framesInFlight = options.framesInFlight;
+  rendererOptions.maxAnisotropy = options.maxAnisotropy;
   // Counted here, not only by the renderer, so that what the layer reports while the device and
   // the instance are destroyed at the end of the run fails the run too (below).
   auto validationMessages = std::make_shared<std::atomic<std::uint64_t>>(0);

@@ -24,9 +24,10 @@ enum class Measure {
 };
 
 struct RunOptions {
-  int writers = 2;         // encoding threads
-  int framesInFlight = 3;  // RendererOptions::framesInFlight
-  bool overwrite = false;  // render even when the output is complete
+  int writers = 2;             // encoding threads
+  int framesInFlight = 3;      // RendererOptions::framesInFlight
+  float maxAnisotropy = 0.0f;  // RendererOptions::maxAnisotropy
+  bool overwrite = false;      // render even when the output is complete
   bool validation = false;
   std::string device;
   ProgressStyle progress = ProgressStyle::Lines;

@@ -53,10 +53,12 @@ struct RendererOptions {
   // and faulted in again every frame. Process-wide, set by the first renderer that asks.
   bool keepAllocatorMemory = true;
   // Textures (glTF materials): the most anisotropic filtering asked for, clamped to the device's
-  // limit; 1 turns it off, and devices without samplerAnisotropy never use it. Off, sampling
-  // follows docs/SHADING_MODEL.md exactly (the CPU reference's rule); on, minified textures at
-  // grazing angles stay sharp by the device's own footprint rule.
-  float maxAnisotropy = 8.0f;
+  // limit; 1 turns it off, and devices without samplerAnisotropy never use it. 0 (the default):
+  // 8 on GPUs, off on CPU devices, where it halves the frame rate of a textured model
+  // (docs/BENCHMARKS.md). Off, sampling follows docs/SHADING_MODEL.md exactly (the CPU
+  // reference's rule); on, minified textures at grazing angles stay sharp by the device's own
+  // footprint rule.
+  float maxAnisotropy = 0.0f;
 };
 
 struct RenderSettings {
