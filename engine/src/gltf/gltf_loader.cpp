@@ -275,6 +275,38 @@ const AccessorRule kIndexRule{{TINYGLTF_TYPE_SCALAR},
                               {},
                               Normalized::Never};
 
+const AccessorRule kJointsRule{{TINYGLTF_TYPE_VEC4},
+                               {kUnsignedByte, kUnsignedShort},
+                               Normalized::Never,
+                               {},
+                               Normalized::Never};
+const AccessorRule kWeightsRule{{TINYGLTF_TYPE_VEC4},
+                                {kFloat, kUnsignedByte, kUnsignedShort},
+                                Normalized::ForIntegers,
+                                {},
+                                Normalized::ForIntegers};
+
+// glTF's attribute semantics: the names, and TEXCOORD_n, COLOR_n, JOINTS_n, WEIGHTS_n with n
+// written without leading zeros; the rule of each (nullptr: a name glTF does not define, which
+// is MESH_PRIMITIVE_INVALID_ATTRIBUTE; names starting with '_' are the application's own).
+const AccessorRule* attributeRule(const std::string& name) {
+  if (name == "POSITION") return &kPositionRule;
+  if (name == "NORMAL") return &kNormalRule;
+  if (name == "TANGENT") return &kTangentRule;
+  const auto set = [&](const char* prefix) {
+    const std::size_t n = std::strlen(prefix);
+    if (name.compare(0, n, prefix) != 0 || name.size() == n) return false;
+    if (name[n] == '0') return name.size() == n + 1;
+    return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(n), name.end(),
+                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+  };
+  if (set("TEXCOORD_")) return &kTexcoordRule;
+  if (set("COLOR_")) return &kColourRule;
+  if (set("JOINTS_")) return &kJointsRule;
+  if (set("WEIGHTS_")) return &kWeightsRule;
+  return nullptr;
+}
+
 bool contains(const std::vector<int>& list, int value) {
   return std::find(list.begin(), list.end(), value) != list.end();
 }
@@ -347,6 +379,7 @@ class Converter {
     const std::vector<int> order = traverse(roots());
     primitives_.resize(model_.meshes.size());
     for (int node : order) addNodeMeshes(node);
+    reportAttributes();
     if (out_.scene.objects.empty()) {
       throw InputError(source_, sceneField_, sceneValue_,
                        "the scene has no triangles to draw (no node with a triangle mesh)");
@@ -733,6 +766,108 @@ class Converter {
     return tangents;
   }
 
+  // Whether `accessor` has a type and component type that `rule` allows (what view() checks).
+  bool accepts(const tg::Accessor& accessor, const AccessorRule& rule) const {
+    if (!contains(rule.types, accessor.type)) return false;
+    const int type = accessor.componentType;
+    return (contains(rule.componentTypes, type) &&
+            normalizationAllowed(rule.normalized, type, accessor.normalized)) ||
+           (quantization_ && contains(rule.quantizedComponentTypes, type) &&
+            normalizationAllowed(rule.quantizedNormalized, type, accessor.normalized));
+  }
+
+  // POSITION's min and max (which glTF requires) against its elements: ACCESSOR_MIN_MISMATCH,
+  // ACCESSOR_MAX_MISMATCH and ACCESSOR_ELEMENT_OUT_OF_MIN/MAX_BOUND. Facet's bounds and
+  // framing come from the vertices themselves, so a wrong declaration is a note.
+  void checkDeclaredBounds(int accessorIndex, const std::string& usedAt) {
+    if (!boundsChecked_.insert(accessorIndex).second) return;
+    const tg::Accessor& accessor = model_.accessors[static_cast<std::size_t>(accessorIndex)];
+    if (accessor.minValues.empty() && accessor.maxValues.empty()) return;
+    AccessorView v = view(accessorIndex, usedAt, kPositionRule);
+    v.normalized = false;  // min and max are in the stored values
+    const auto n = static_cast<std::size_t>(v.components);
+    std::vector<double> low(n, std::numeric_limits<double>::infinity());
+    std::vector<double> high(n, -std::numeric_limits<double>::infinity());
+    for (std::size_t e = 0; e < v.count; ++e) {
+      for (std::size_t c = 0; c < n; ++c) {
+        const double x = v.component(e, static_cast<int>(c));
+        low[c] = std::min(low[c], x);
+        high[c] = std::max(high[c], x);
+      }
+    }
+    const std::string field = at(std::string("accessors"), static_cast<std::size_t>(accessorIndex));
+    const auto list = [](const std::vector<double>& values) {
+      std::string text = "[";
+      for (std::size_t c = 0; c < values.size(); ++c)
+        text += (c ? ", " : "") + detail::numberText(values[c]);
+      return text + "]";
+    };
+    const auto compare = [&](const std::vector<double>& declared, const std::vector<double>& actual,
+                             const char* name, bool isMax) {
+      if (declared.empty()) return;
+      const std::string declaredField = at(field, name) + " = " + list(declared);
+      const std::string after = " (" + usedAt + "): Facet's bounds and framing use the vertices";
+      if (declared.size() != n) {
+        warn(declaredField + ": expected " + std::to_string(n) + " numbers" + after);
+        return;
+      }
+      bool outside = false, mismatch = false;
+      for (std::size_t c = 0; c < n; ++c) {
+        const auto d = static_cast<float>(declared[c]), a = static_cast<float>(actual[c]);
+        if (isMax ? a > d : a < d)
+          outside = true;
+        else if (a != d)
+          mismatch = true;
+      }
+      if (outside)
+        warn(declaredField + ": elements lie " + (isMax ? "above" : "below") +
+             " it (the elements' " + (isMax ? "maximum " : "minimum ") + list(actual) + ")" +
+             after);
+      else if (mismatch)
+        warn(declaredField + ": not the elements' " + (isMax ? "maximum " : "minimum ") +
+             list(actual) + after);
+    };
+    compare(accessor.minValues, low, "min", false);
+    compare(accessor.maxValues, high, "max", true);
+  }
+
+  // Attributes that glTF does not define (MESH_PRIMITIVE_INVALID_ATTRIBUTE) or whose format its
+  // semantic does not allow, where Facet did not read them (a read one was refused by view()):
+  // one note each kind, listing them.
+  void reportAttributes() {
+    std::vector<std::string> unknown, badFormat;
+    for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
+      const std::string meshField = at(std::string("meshes"), m);
+      for (std::size_t p = 0; p < model_.meshes[m].primitives.size(); ++p) {
+        const std::string prefix = at(at(meshField, "primitives"), p) + ".attributes.";
+        for (const auto& [name, index] : model_.meshes[m].primitives[p].attributes) {
+          if (!name.empty() && name[0] == '_') continue;  // the application's own
+          const AccessorRule* rule = attributeRule(name);
+          if (!rule) {
+            unknown.push_back(prefix + name);
+            continue;
+          }
+          const tg::Accessor& accessor = model_.accessors[static_cast<std::size_t>(index)];
+          if (!accepts(accessor, *rule))
+            badFormat.push_back(prefix + name + " (" + typeName(accessor.type) + ", " +
+                                std::to_string(accessor.componentType) +
+                                (accessor.normalized ? " normalized" : "") + ")");
+        }
+      }
+    }
+    const auto listed = [](const std::vector<std::string>& items) {
+      std::string text;
+      for (std::size_t i = 0; i < items.size() && i < 8; ++i) text += (i ? ", " : "") + items[i];
+      if (items.size() > 8) text += " and " + std::to_string(items.size() - 8) + " more";
+      return text;
+    };
+    if (!unknown.empty())
+      warn("attributes glTF does not define (not read; custom ones start with '_'): " +
+           listed(unknown));
+    if (!badFormat.empty())
+      warn("attributes of a type glTF does not allow for them (not read): " + listed(badFormat));
+  }
+
   // ---- Primitives ------------------------------------------------------------------------------
 
   const ConvertedPrimitive& primitive(int meshIndex, std::size_t p) {
@@ -778,6 +913,7 @@ class Converter {
     Mesh source;
     source.positions = readVectors<3>(position->second, at(prefix, "attributes.POSITION"),
                                       kPositionRule, 0, "positions");
+    checkDeclaredBounds(position->second, at(prefix, "attributes.POSITION"));
     const std::size_t vertexCount = source.positions.size();
     const auto attribute = [&](const char* name) {
       const auto it = prim.attributes.find(name);
@@ -1395,7 +1531,8 @@ class Converter {
   std::string sceneValue_ = "(none)";
   std::vector<std::vector<std::unique_ptr<ConvertedPrimitive>>> primitives_;
   gltf::TextureTable textures_;
-  bool quantization_ = false;  // the file uses KHR_mesh_quantization
+  bool quantization_ = false;    // the file uses KHR_mesh_quantization
+  std::set<int> boundsChecked_;  // POSITION accessors whose min and max were compared
   std::map<int, MaterialPlan> plans_;
   std::map<int, MaterialFactors> factors_;
   std::map<std::pair<int, int>, std::shared_ptr<const SurfaceMaterial>> surfaces_;
@@ -1433,15 +1570,31 @@ GltfModel gltf::parseGltfCounted(const std::uint8_t* bytes, std::size_t size,
   gltf::FileGuard guard(source, baseDir, options);
   const bool binary = gltf::looksLikeGlb(bytes, size);
   gltf::GlbLayout glb;
+  std::optional<std::string> amended;
   if (binary) {
     glb = gltf::checkGlb(bytes, size, source);
-    gltf::precheckDocument(reinterpret_cast<const char*>(bytes + glb.jsonOffset), glb.jsonLength,
-                           source, options.limits, true, glb.binLength,
-                           guard.allowsParentSegments(), result.warnings, &counted.jsonValues);
+    amended =
+        gltf::precheckDocument(reinterpret_cast<const char*>(bytes + glb.jsonOffset),
+                               glb.jsonLength, source, options.limits, true, glb.binLength,
+                               guard.allowsParentSegments(), result.warnings, &counted.jsonValues);
   } else {
-    gltf::precheckDocument(reinterpret_cast<const char*>(bytes), size, source, options.limits,
-                           false, 0, guard.allowsParentSegments(), result.warnings,
-                           &counted.jsonValues);
+    amended = gltf::precheckDocument(reinterpret_cast<const char*>(bytes), size, source,
+                                     options.limits, false, 0, guard.allowsParentSegments(),
+                                     result.warnings, &counted.jsonValues);
+  }
+  // Valid glTF that tinygltf 2.7 refuses goes to it amended (precheck.hpp); the checks above
+  // were made on the file as written.
+  std::vector<std::uint8_t> rebuilt;
+  std::size_t glbLength = glb.length;
+  if (amended) {
+    if (binary) {
+      rebuilt = gltf::rebuildGlb(bytes, glb, *amended);
+    } else {
+      rebuilt.assign(amended->begin(), amended->end());
+    }
+    bytes = rebuilt.data();
+    size = rebuilt.size();
+    glbLength = rebuilt.size();
   }
 
   tg::TinyGLTF loader;
@@ -1453,7 +1606,7 @@ GltfModel gltf::parseGltfCounted(const std::uint8_t* bytes, std::size_t size,
   bool loaded = false;
   try {
     loaded = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes,
-                                                  static_cast<unsigned int>(glb.length),
+                                                  static_cast<unsigned int>(glbLength),
                                                   guard.baseDirText())
                     : loader.LoadASCIIFromString(
                           &model, &error, &warning, reinterpret_cast<const char*>(bytes),
