@@ -27,11 +27,25 @@ struct SrgbTables {
     for (int c = 0; c < 256; ++c) linear[static_cast<std::size_t>(c)] = srgbToLinear(c / 255.0);
     for (int c = 0; c < 255; ++c)
       midpoints[static_cast<std::size_t>(c)] = srgbToLinear((c + 0.5) / 255.0);
+    fillGuesses();
   }
+  // A first guess per 1/4096 of the linear range, then the exact midpoint comparison: the same
+  // code as the binary search over the midpoints, in two or three comparisons.
+  std::array<std::uint8_t, 4097> guess{};
   std::uint8_t encode(double value) const {
     // The first code whose upper midpoint lies above the value: round(255 * linearToSrgb(v)).
-    const auto it = std::upper_bound(midpoints.begin(), midpoints.end(), value);
-    return static_cast<std::uint8_t>(it - midpoints.begin());
+    const double clamped = std::clamp(value, 0.0, 1.0);
+    int code = guess[static_cast<std::size_t>(clamped * 4096.0)];
+    while (code > 0 && !(midpoints[static_cast<std::size_t>(code - 1)] <= clamped)) --code;
+    while (code < 255 && midpoints[static_cast<std::size_t>(code)] <= clamped) ++code;
+    return static_cast<std::uint8_t>(code);
+  }
+  void fillGuesses() {
+    for (std::size_t i = 0; i < guess.size(); ++i) {
+      const double v = static_cast<double>(i) / 4096.0;
+      const auto it = std::upper_bound(midpoints.begin(), midpoints.end(), v);
+      guess[i] = static_cast<std::uint8_t>(it - midpoints.begin());
+    }
   }
 };
 
@@ -40,7 +54,14 @@ const SrgbTables& srgbTables() {
   return tables;
 }
 
-MipLevel halve(const MipLevel& level, bool srgb) {
+// A level's texels without owning them (level 0 is the image's own bytes).
+struct LevelView {
+  int width;
+  int height;
+  const std::vector<std::uint8_t>& rgba;
+};
+
+MipLevel halve(const LevelView& level, bool srgb) {
   MipLevel next;
   next.width = std::max(1, level.width / 2);
   next.height = std::max(1, level.height / 2);
@@ -80,9 +101,12 @@ MipLevel halve(const MipLevel& level, bool srgb) {
 
 std::vector<MipLevel> buildMipChain(const TextureImage& image, bool srgb) {
   std::vector<MipLevel> levels;
-  levels.push_back({image.width, image.height, image.rgba});
-  while (levels.back().width > 1 || levels.back().height > 1)
-    levels.push_back(halve(levels.back(), srgb));
+  if (image.width <= 1 && image.height <= 1) return levels;
+  levels.push_back(halve({image.width, image.height, image.rgba}, srgb));
+  while (levels.back().width > 1 || levels.back().height > 1) {
+    const MipLevel& last = levels.back();
+    levels.push_back(halve({last.width, last.height, last.rgba}, srgb));
+  }
   return levels;
 }
 

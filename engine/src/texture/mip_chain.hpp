@@ -17,8 +17,9 @@ struct MipLevel {
   std::vector<std::uint8_t> rgba;
 };
 
-// Level 0 is the image itself; level l + 1 (sizes max(1, floor(size / 2))) is the mean of the
-// 2 x 2 texels (2x, 2y) .. (2x + 1, 2y + 1) of level l, indices clamped to level l, down to 1 x 1.
+// Levels 1 .. n of the chain (level 0 is the image itself, not copied): level l + 1 (sizes
+// max(1, floor(size / 2))) is the mean of the 2 x 2 texels (2x, 2y) .. (2x + 1, 2y + 1) of level
+// l, indices clamped to level l, down to 1 x 1. Empty for a 1 x 1 image.
 // `srgb`: the colour channels are averaged as linear values (decoded, averaged, encoded, rounded)
 // and alpha as stored; otherwise every channel is averaged as stored, rounded to nearest.
 std::vector<MipLevel> buildMipChain(const TextureImage& image, bool srgb);

@@ -195,23 +195,31 @@ void SurfaceCache::uploadAll(
   std::vector<vk::Buffer> staging;
   std::vector<std::pair<TextureKey, GpuTexture>> made;
   for (std::size_t t = 0; t < missing.size(); ++t) {
-    const std::vector<MipLevel> levels = chains[t].get();
+    const auto& [image, srgb] = missing[t];
+    const std::vector<MipLevel> chain = chains[t].get();  // levels 1 .. n
+    // Level 0 is the image's own bytes; the chain's levels follow it in the staging buffer.
+    std::vector<std::pair<const std::vector<std::uint8_t>*, VkExtent3D>> levels;
+    levels.push_back(
+        {&image->rgba,
+         {static_cast<std::uint32_t>(image->width), static_cast<std::uint32_t>(image->height), 1}});
+    for (const MipLevel& level : chain)
+      levels.push_back(
+          {&level.rgba,
+           {static_cast<std::uint32_t>(level.width), static_cast<std::uint32_t>(level.height), 1}});
     VkDeviceSize bytes = 0;
-    for (const MipLevel& level : levels) bytes += level.rgba.size();
+    for (const auto& level : levels) bytes += level.first->size();
     staging.emplace_back(context_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
     std::vector<VkBufferImageCopy> regions;
     VkDeviceSize offset = 0;
     for (std::size_t l = 0; l < levels.size(); ++l) {
-      staging.back().write(levels[l].rgba.data(), levels[l].rgba.size(), offset);
+      staging.back().write(levels[l].first->data(), levels[l].first->size(), offset);
       VkBufferImageCopy region{};
       region.bufferOffset = offset;
       region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, static_cast<std::uint32_t>(l), 0, 1};
-      region.imageExtent = {static_cast<std::uint32_t>(levels[l].width),
-                            static_cast<std::uint32_t>(levels[l].height), 1};
+      region.imageExtent = levels[l].second;
       regions.push_back(region);
-      offset += levels[l].rgba.size();
+      offset += levels[l].first->size();
     }
-    const auto& [image, srgb] = missing[t];
     GpuTexture gpu;
     gpu.source = image;
     gpu.image = vk::Image2D(context_, static_cast<std::uint32_t>(image->width),
