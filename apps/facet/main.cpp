@@ -45,6 +45,8 @@ options:
                          object the cheapest method and tessellation predicted within
                          --tolerance (docs/STUDY.md), printed per object
       --tolerance E      for --method auto: the error allowed, p99 in 1/255 (default 4)
+      --outline-tolerance PX  for --method auto: how far the polygonal outline may lie from the
+                         true surface's, in pixels (default 0.5); both figures are printed
   -f, --format FORMAT    rgba8 (default, no gamma) | srgb8 | float (use with .exr)
       --background R,G,B[,A]  the background colour, each in [0, 1] (default: the scene's)
       --samples 1|4      samples per pixel: 4 is multisampling, smoother edges (default: the
@@ -75,6 +77,7 @@ struct Options {
   std::optional<facet::ShadingMethod> method;
   bool autoMethod = false;
   std::optional<double> tolerance;
+  std::optional<double> outlineTolerance;
   std::optional<int> samples;
   std::optional<glm::vec4> background;
   std::optional<facet::OutputFormat> format;  // default: sRGB for glTF input, else rgba8
@@ -113,6 +116,11 @@ Options parse(int argc, char** argv) {
       const double tolerance = parseNumber(arg, text);
       if (!(tolerance > 0.0)) badFlag(arg, text, "expected a positive number (p99 error in 1/255)");
       options.tolerance = tolerance;
+    } else if (arg == "--outline-tolerance") {
+      const std::string text = value();
+      const double tolerance = parseNumber(arg, text);
+      if (!(tolerance > 0.0)) badFlag(arg, text, "expected a positive number (pixels)");
+      options.outlineTolerance = tolerance;
     } else if (arg == "--background") {
       const std::string text = value();
       // R,G,B or R,G,B,A, each in [0, 1].
@@ -190,6 +198,9 @@ Options parse(int argc, char** argv) {
   }
   if (options.tolerance && !options.autoMethod)
     badFlag("--tolerance", std::to_string(*options.tolerance), "needs --method auto");
+  if (options.outlineTolerance && !options.autoMethod)
+    badFlag("--outline-tolerance", std::to_string(*options.outlineTolerance),
+            "needs --method auto");
   return options;
 }
 
@@ -220,9 +231,11 @@ int run(int argc, char** argv) {
   // For a glTF the device starts while the model loads (its textures decode meanwhile); bad
   // input is still what is reported, the renderer only asked for once the model is good.
   std::optional<std::future<facet::Renderer>> starting;
-  if (options.scene && facet::isGltfPath(*options.scene))
+  if (options.scene && facet::isGltfPath(*options.scene)) {
+    facet::preloadImageIo();  // the textures decode through the image module: load it meanwhile
     starting = std::async(std::launch::async,
                           [rendererOptions] { return facet::Renderer(rendererOptions); });
+  }
   if (options.scene && facet::isGltfPath(*options.scene)) {
     facet::GltfModel model = facet::loadGltf(*options.scene, options.gltf);
     if (!options.quiet) {
@@ -252,7 +265,9 @@ int run(int argc, char** argv) {
   settings.samples = options.samples.value_or(scene.samples);
   if (options.background) scene.background = *options.background;
   if (options.autoMethod) {
-    const double tolerance = options.tolerance.value_or(4.0);
+    const facet::AutoTolerances tolerance{
+        options.tolerance.value_or(4.0),
+        options.outlineTolerance.value_or(facet::kDefaultOutlineTolerancePx)};
     const auto choices =
         facet::chooseAutomatically(scene, settings.width, settings.height, tolerance);
     facet::applyChoices(scene, choices);

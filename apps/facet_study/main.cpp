@@ -6,6 +6,7 @@
 //
 // usage: facet_study --out DIR [--model-source FILE] [--peer FILE] [--quick] [--frames N]
 //                    [--heldout-seed N]
+//        facet_study --out DIR --outline-cases SCENE.json [--outline-size N]
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -32,8 +33,10 @@
 #include "facet/image.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene.hpp"
+#include "facet/scene_loader.hpp"
 #include "facet_oracle/error_metrics.hpp"
 #include "facet_oracle/ray_caster.hpp"
+#include "outline_measure.hpp"
 
 namespace {
 
@@ -542,6 +545,58 @@ facet::AutoModel fitModel(const std::vector<Point>& points, double quantile) {
   return model;
 }
 
+// ---- The outline cases -------------------------------------------------------------------
+
+// `facet SCENE -s NxN -m auto --tolerance E` for E in {2, 4, 8, 16}, with the outline ignored and
+// with it at kDefaultOutlineTolerancePx: per object the choice, its interior p99 against the ray
+// cast and its outline gap measured by the ray cast (outline_measure.hpp). Writes
+// outline_cases.csv into `out` and prints the rows.
+int runOutlineCases(const fs::path& scenePath, int size, const fs::path& out) {
+  fs::create_directories(out);
+  const facet::Scene original = facet::loadSceneFile(scenePath);
+  facet::Renderer renderer;
+  const facet::oracle::RayCastImage truth = facet::oracle::rayCast(original, size, size);
+  std::ofstream csv(out / "outline_cases.csv");
+  const char* header =
+      "scene,size,tolerance,outline_tolerance,object,method,tessellation,triangles,"
+      "predicted_p99,predicted_outline_px,measured_p99,measured_outline_max_px,"
+      "measured_outline_p99_px,measured_outline_mean_px,choose_ms";
+  csv << header << '\n';
+  std::puts(header);
+  for (double e : {2.0, 4.0, 8.0, 16.0}) {
+    for (double outline : {facet::kOutlineIgnored, facet::kDefaultOutlineTolerancePx}) {
+      facet::Scene scene = original;
+      const auto start = Clock::now();
+      const auto choices = facet::chooseAutomatically(scene, size, size, {e, outline});
+      const double chooseMs = msSince(start);
+      facet::applyChoices(scene, choices);
+      facet::RenderSettings settings;
+      settings.width = settings.height = size;
+      const facet::Image image = renderer.render(scene, settings);
+      for (const facet::AutoChoice& choice : choices) {
+        const facet::oracle::ErrorStats error = facet::oracle::measureError(
+            image, truth, scene.background, static_cast<int>(choice.object));
+        const facet::study::OutlineMeasure measured =
+            facet::study::measureOutline(scene, choice.object, size, size);
+        char row[512];
+        std::snprintf(
+            row, sizeof row, "%s,%d,%g,%s,%s,%s,%s,%llu,%.2f,%.3f,%.2f,%.3f,%.3f,%.3f,%.0f",
+            scenePath.filename().string().c_str(), size, e,
+            std::isinf(outline) ? "ignored" : std::to_string(outline).substr(0, 3).c_str(),
+            scene.objects[choice.object].name.c_str(), facet::toString(choice.method),
+            facet::tessellationText(choice.shape).c_str(),
+            static_cast<unsigned long long>(choice.features.triangles), choice.predictedError,
+            choice.predictedOutlinePx, error.p99, measured.maxPx, measured.p99Px, measured.meanPx,
+            chooseMs);
+        csv << row << '\n';
+        std::puts(row);
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}
+
 // ---- The study --------------------------------------------------------------------------
 
 int run(int argc, char** argv) {
@@ -550,6 +605,8 @@ int run(int argc, char** argv) {
   bool quick = false;
   int frames = 7;
   std::uint32_t heldoutSeed = 161803;  // the held-out draw of the published figures
+  std::optional<fs::path> outlineScene;
+  int outlineSize = 1024;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string {
@@ -569,16 +626,22 @@ int run(int argc, char** argv) {
     } else if (arg == "--heldout-seed") {
       heldoutSeed =
           static_cast<std::uint32_t>(facet::cli::parseInteger(arg, next(), 0, 0xffffffffLL));
+    } else if (arg == "--outline-cases") {
+      outlineScene = next();
+    } else if (arg == "--outline-size") {
+      outlineSize = static_cast<int>(facet::cli::parseInteger(arg, next(), 16, 4096));
     } else if (arg == "-h" || arg == "--help") {
       std::puts(
           "usage: facet_study --out DIR [--model-source FILE.inc] [--peer FILE.jsonl] [--quick]"
-          " [--frames N] [--heldout-seed N]");
+          " [--frames N] [--heldout-seed N]\n"
+          "       facet_study --out DIR --outline-cases SCENE.json [--outline-size N]");
       return 0;
     } else {
       facet::cli::badFlag(arg, arg, "unknown option");
     }
   }
   if (out.empty()) throw facet::InputError("<command line>", "--out", "(missing)", "is required");
+  if (outlineScene) return runOutlineCases(*outlineScene, outlineSize, out);
   fs::create_directories(out / "crops");
   const auto studyStart = Clock::now();
 
@@ -783,7 +846,9 @@ int run(int argc, char** argv) {
       const TrainCase& t = trainCases[k];
       for (std::size_t f = 0; f < t.feasible.size(); ++f) {
         const double e = t.feasible[f];
-        const facet::AutoChoice choice = facet::chooseAmong(0, t.candidates, e, m);
+        // The calibration is of the interior p99 alone: the outline is not modelled by the fit.
+        const facet::AutoChoice choice =
+            facet::chooseAmong(0, t.candidates, {e, facet::kOutlineIgnored}, m);
         const std::string key = std::to_string(k) + "|" + facet::toString(choice.method) + "|" +
                                 facet::tessellationText(choice.shape);
         auto found = calibrationP99.find(key);
@@ -924,7 +989,7 @@ int run(int argc, char** argv) {
     std::map<std::string, Point> measuredOffGrid;
     for (double e : tolerances) {
       const facet::AutoChoice choice =
-          facet::chooseAutomatically(scene, c.size, c.size, e, model)[0];
+          facet::chooseAutomatically(scene, c.size, c.size, {e, facet::kOutlineIgnored}, model)[0];
       const std::string chosenText = facet::tessellationText(choice.shape);
       const Point* picked = nullptr;
       const Point* cheapest = nullptr;

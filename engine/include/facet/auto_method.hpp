@@ -11,10 +11,17 @@
 // speed / accuracy study (apps/facet_study): per method and shape kind, a monotone step function
 // from the estimate to the p99 the study measured on the device. The cost is linear in triangles
 // and covered pixels. The fitted model is in fitted_model.inc, written by the study.
+//
+// The outline is a second figure: the interior p99 excludes the silhouette, so a coarse sphere can
+// meet E while its polygonal outline lies pixels inside the true circle. Each candidate also gets
+// a geometric estimate of how far its projected outline lies from the true one, in pixels
+// (AutoFeatures::outlinePx; it depends on the tessellation, not on the method), and the choice
+// keeps it within a second tolerance (AutoTolerances::outlinePx, `--outline-tolerance`).
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -43,7 +50,21 @@ struct AutoFeatures {
   // this tessellation in this view, and how many interior pixels it saw.
   std::array<double, 3> estimatedP99{};
   long estimatedInterior = 0;
+  // How far the projected polygonal outline lies from the true surface's, in pixels: the largest
+  // gap and the 99th percentile along the outline (a geometric estimate from the tessellation and
+  // the size on screen; 0 for planes, cubes and meshes, which have no truer outline).
+  double outlinePx = 0.0;
+  double outlineP99Px = 0.0;
 };
+
+inline constexpr double kDefaultOutlineTolerancePx = 0.5;
+// The two tolerances of the automatic choice.
+struct AutoTolerances {
+  double interiorP99 = 4.0;                       // E: the interior p99 in 1/255 (`--tolerance`)
+  double outlinePx = kDefaultOutlineTolerancePx;  // the outline's largest gap, pixels
+};
+// An outline tolerance that every candidate meets (the choice before the outline was modelled).
+inline constexpr double kOutlineIgnored = std::numeric_limits<double>::infinity();
 
 // The spot cone's edge treated as a lobe of this sharpness (a spot exponent counts as itself).
 inline constexpr double kSpotEdgeSharpness = 30.0;
@@ -109,8 +130,14 @@ struct AutoChoice {
   AutoFeatures features;
   double predictedError = 0.0;  // in 1/255 (p99 over the interior)
   double predictedMs = 0.0;
-  bool meetsTolerance = false;  // false: nothing was predicted within E; the most accurate is used
-  double errorIndex = 0.0;      // the model's z for this choice
+  // false: nothing was predicted within both tolerances; the most accurate is used (see
+  // chooseAmong)
+  bool meetsTolerance = false;
+  double errorIndex = 0.0;  // the model's z for this choice
+  // The predicted outline gap (features.outlinePx, features.outlineP99Px), in pixels.
+  double predictedOutlinePx = 0.0;
+  double predictedOutlineP99Px = 0.0;
+  bool meetsOutline = false;  // predictedOutlinePx <= the outline tolerance
 };
 
 // One tessellation of an object with its features in the view.
@@ -125,19 +152,33 @@ struct AutoCandidate {
 std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t object, int width,
                                           int height);
 // The rule itself: the candidate x method with the least predicted ms among those predicted within
-// `tolerance`; if none, the one predicted most accurate.
+// both tolerances (interior p99 <= tolerances.interiorP99, outline <= tolerances.outlinePx); if
+// none, the most accurate: among the candidates within the outline tolerance the one of least
+// predicted p99, or, where no candidate is, the one of least outline gap (then least p99).
+AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& candidates,
+                       const AutoTolerances& tolerances, const AutoModel& model);
+// The same with the outline tolerance at its default (kDefaultOutlineTolerancePx).
 AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& candidates,
                        double tolerance, const AutoModel& model);
 
-// One choice per object with a mesh. Throws InputError for a tolerance that is not positive.
+// One choice per object with a mesh. Throws InputError for a tolerance that is not positive
+// (the outline's may be kOutlineIgnored).
 // The same as chooseAmong over autoCandidates, but stops measuring finer candidates once every
 // method's predicted cost exceeds the best found (the cost grows with triangles).
+std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
+                                            const AutoTolerances& tolerances,
+                                            const AutoModel& model = fittedAutoModel());
+// The same with the outline tolerance at its default (kDefaultOutlineTolerancePx).
 std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
                                             double tolerance,
                                             const AutoModel& model = fittedAutoModel());
 // Sets each chosen object's method, shape and mesh.
 void applyChoices(Scene& scene, const std::vector<AutoChoice>& choices);
-// One line, e.g. `sphere: gouraud, segments 96 (predicted p99 1.8/255 <= 4, 2.1 ms)`.
+// One line, e.g. `sphere: phong, segments 66 (4356 triangles): predicted p99 3.00/255 <= 16, z 3,
+// 1.90 ms; outline 0.49 px (p99 0.49) <= 0.5`.
+std::string describeChoice(const Scene& scene, const AutoChoice& choice,
+                           const AutoTolerances& tolerances);
+// The same with the outline tolerance at its default (kDefaultOutlineTolerancePx).
 std::string describeChoice(const Scene& scene, const AutoChoice& choice, double tolerance);
 
 }  // namespace facet

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "auto/error_estimate.hpp"
+#include "auto/outline_estimate.hpp"
 #include "facet/errors.hpp"
 #include "geometry/normal_matrix.hpp"
 
@@ -157,6 +158,10 @@ AutoFeatures measureFeatures(const Scene& scene, const Object& object, const Mes
   const detail::ErrorEstimate estimate = detail::estimateErrors(scene, object, mesh, width, height);
   f.estimatedP99 = estimate.p99;
   f.estimatedInterior = estimate.interiorPixels;
+  const detail::OutlineEstimate outline =
+      detail::estimateOutline(scene, object, mesh, width, height);
+  f.outlinePx = outline.maxPx;
+  f.outlineP99Px = outline.p99Px;
   return f;
 }
 
@@ -411,11 +416,26 @@ bool isSwept(const std::vector<Shape>& ladder, const Shape& shape) {
                      [&](const Shape& rung) { return tessellationText(rung) == text; });
 }
 
-void checkTolerance(double tolerance) {
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
-    throw InputError("<command line>", "--tolerance", std::to_string(tolerance),
+void checkTolerances(const AutoTolerances& tolerances) {
+  if (!(tolerances.interiorP99 > 0.0) || !std::isfinite(tolerances.interiorP99)) {
+    throw InputError("<command line>", "--tolerance", std::to_string(tolerances.interiorP99),
                      "must be a positive number (in 1/255)");
   }
+  if (!(tolerances.outlinePx > 0.0)) {  // kOutlineIgnored (infinity) is allowed
+    throw InputError("<command line>", "--outline-tolerance", std::to_string(tolerances.outlinePx),
+                     "must be a positive number (in pixels)");
+  }
+}
+
+// Whether `a` is more accurate than `b` (the fallback where nothing meets both tolerances):
+// within the outline tolerance first, then the lesser p99 (within it) or the lesser outline gap
+// (outside it), then the lesser ms.
+bool moreAccurate(const AutoChoice& a, const AutoChoice& b) {
+  if (a.meetsOutline != b.meetsOutline) return a.meetsOutline;
+  if (!a.meetsOutline && a.predictedOutlinePx != b.predictedOutlinePx)
+    return a.predictedOutlinePx < b.predictedOutlinePx;
+  if (a.predictedError != b.predictedError) return a.predictedError < b.predictedError;
+  return a.predictedMs < b.predictedMs;
 }
 
 }  // namespace
@@ -448,29 +468,32 @@ std::vector<AutoCandidate> autoCandidates(const Scene& scene, std::size_t index,
 }
 
 AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& candidates,
-                       double tolerance, const AutoModel& model) {
-  checkTolerance(tolerance);
+                       const AutoTolerances& tolerances, const AutoModel& model) {
+  checkTolerances(tolerances);
   AutoChoice best, accurate;
   bool haveBest = false, haveAccurate = false;
   for (const AutoCandidate& candidate : candidates) {
     if (!model.betweenRungs && !candidate.swept) continue;
     for (ShadingMethod method : kMethods) {
-      AutoChoice c{object,
-                   method,
-                   candidate.shape,
-                   candidate.mesh,
-                   candidate.features,
-                   model.predictError(method, candidate.features),
-                   model.predictMs(method, candidate.features),
-                   false,
-                   model.errorIndex(method, candidate.features)};
-      if (c.predictedError <= tolerance && (!haveBest || c.predictedMs < best.predictedMs)) {
+      AutoChoice c;
+      c.object = object;
+      c.method = method;
+      c.shape = candidate.shape;
+      c.mesh = candidate.mesh;
+      c.features = candidate.features;
+      c.predictedError = model.predictError(method, candidate.features);
+      c.predictedMs = model.predictMs(method, candidate.features);
+      c.errorIndex = model.errorIndex(method, candidate.features);
+      c.predictedOutlinePx = candidate.features.outlinePx;
+      c.predictedOutlineP99Px = candidate.features.outlineP99Px;
+      c.meetsOutline = c.predictedOutlinePx <= tolerances.outlinePx;
+      if (c.predictedError <= tolerances.interiorP99 && c.meetsOutline &&
+          (!haveBest || c.predictedMs < best.predictedMs)) {
         best = c;
         best.meetsTolerance = true;
         haveBest = true;
       }
-      if (!haveAccurate || c.predictedError < accurate.predictedError ||
-          (c.predictedError == accurate.predictedError && c.predictedMs < accurate.predictedMs)) {
+      if (!haveAccurate || moreAccurate(c, accurate)) {
         accurate = c;
         haveAccurate = true;
       }
@@ -479,16 +502,29 @@ AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& can
   return haveBest ? best : accurate;
 }
 
+AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& candidates,
+                       double tolerance, const AutoModel& model) {
+  return chooseAmong(object, candidates, AutoTolerances{tolerance, kDefaultOutlineTolerancePx},
+                     model);
+}
+
 std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
                                             double tolerance, const AutoModel& model) {
-  checkTolerance(tolerance);
+  return chooseAutomatically(scene, width, height,
+                             AutoTolerances{tolerance, kDefaultOutlineTolerancePx}, model);
+}
+
+std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
+                                            const AutoTolerances& tolerances,
+                                            const AutoModel& model) {
+  checkTolerances(tolerances);
   std::vector<AutoChoice> choices;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& object = scene.objects[i];
     if (!object.mesh) continue;
     const std::vector<Shape> ladder = tessellationLadder(object.shape);
     if (ladder.empty()) {
-      choices.push_back(chooseAmong(i, autoCandidates(scene, i, width, height), tolerance, model));
+      choices.push_back(chooseAmong(i, autoCandidates(scene, i, width, height), tolerances, model));
       continue;
     }
     // As autoCandidates, but coarse to fine only while a finer candidate can still be cheaper.
@@ -511,7 +547,8 @@ std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int h
         for (ShadingMethod method : kMethods) {
           const double ms = model.predictMs(method, f);
           cheapest = std::min(cheapest, ms);
-          if (model.predictError(method, f) <= tolerance && (!haveBest || ms < bestMs)) {
+          if (model.predictError(method, f) <= tolerances.interiorP99 &&
+              f.outlinePx <= tolerances.outlinePx && (!haveBest || ms < bestMs)) {
             bestMs = ms;
             haveBest = true;
           }
@@ -521,7 +558,7 @@ std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int h
       }
       first += count;
     }
-    choices.push_back(chooseAmong(i, candidates, tolerance, model));
+    choices.push_back(chooseAmong(i, candidates, tolerances, model));
   }
   return choices;
 }
@@ -535,18 +572,34 @@ void applyChoices(Scene& scene, const std::vector<AutoChoice>& choices) {
   }
 }
 
-std::string describeChoice(const Scene& scene, const AutoChoice& choice, double tolerance) {
+std::string describeChoice(const Scene& scene, const AutoChoice& choice,
+                           const AutoTolerances& tolerances) {
   const Object& object = scene.objects.at(choice.object);
   const std::string name =
       object.name.empty() ? "object " + std::to_string(choice.object) : object.name;
-  char line[512];
+  const bool interiorMet = choice.predictedError <= tolerances.interiorP99;
+  char outline[128];
+  if (std::isinf(tolerances.outlinePx)) {
+    std::snprintf(outline, sizeof outline, "(ignored)");
+  } else {
+    std::snprintf(outline, sizeof outline, "%s %g", choice.meetsOutline ? "<=" : ">",
+                  tolerances.outlinePx);
+  }
+  char line[640];
   std::snprintf(line, sizeof line,
-                "%s: %s, %s (%llu triangles): predicted p99 %.2f/255 %s %g, z %.3g, %.2f ms",
+                "%s: %s, %s (%llu triangles): predicted p99 %.2f/255 %s %g, z %.3g, %.2f ms; "
+                "outline %.2f px (p99 %.2f) %s%s",
                 name.c_str(), toString(choice.method), tessellationText(choice.shape).c_str(),
                 static_cast<unsigned long long>(choice.features.triangles), choice.predictedError,
-                choice.meetsTolerance ? "<=" : "> (nothing predicted within; the most accurate)",
-                tolerance, choice.errorIndex, choice.predictedMs);
+                interiorMet ? "<=" : ">", tolerances.interiorP99, choice.errorIndex,
+                choice.predictedMs, choice.predictedOutlinePx, choice.predictedOutlineP99Px,
+                outline,
+                choice.meetsTolerance ? "" : " (nothing predicted within both; the most accurate)");
   return line;
+}
+
+std::string describeChoice(const Scene& scene, const AutoChoice& choice, double tolerance) {
+  return describeChoice(scene, choice, AutoTolerances{tolerance, kDefaultOutlineTolerancePx});
 }
 
 }  // namespace facet
