@@ -71,3 +71,10 @@ add_test(NAME cli.ProgramsDoNotLinkOpenImageIO COMMAND ldd ${facet_programs})
 set_tests_properties(cli.ProgramsDoNotLinkOpenImageIO PROPERTIES
                      FAIL_REGULAR_EXPRESSION "OpenImageIO|not found"
                      PASS_REGULAR_EXPRESSION "libvulkan")
+facet_cli_test(OutlineToleranceNeedsAuto 2 "--outline-tolerance = .*needs --method auto"
+               --outline-tolerance 0.5)
+facet_cli_test(OutlineToleranceIsPositive 2 "--outline-tolerance = -1: expected a positive number"
+               -m auto --outline-tolerance -1)
+facet_cli_test(AutoPrintsBothPredictedFigures 0 "outline [0-9.]+ px \\(p99 [0-9.]+\\) <= 0\\.5"
+               -m auto --tolerance 16 -s 128x128 -o ${CMAKE_CURRENT_BINARY_DIR}/cli-auto.png
+               ${PROJECT_SOURCE_DIR}/scenes/lecture_sphere.json)
