@@ -68,6 +68,47 @@ vec2 surfaceUv(uint k, vec4 texcoords) {
 }
 #endif
 
+// Light i seen from P, shared by shadeSplit and shadeSurface: the direction L, the factor
+// att * spot, and whether the light sits at the point (its ambient term only). The same rules as
+// shadeUnclamped's loop in lighting.glsl, which keeps its own copy (see the top of this file).
+void lightAt(uint i, vec3 P, out vec3 L, out float factor, out bool atPoint) {
+  uint kind = lightKind(i);
+  float att = 1.0;
+  float spot = 1.0;
+  atPoint = false;
+  if (kind == LIGHT_DIRECTIONAL) {
+    L = lightPosition(i);
+  } else {
+    vec3 toLight = lightPosition(i) - P;
+    float d2 = dot(toLight, toLight);
+    atPoint = d2 < LIGHT_AT_POINT * LIGHT_AT_POINT;
+    float invD = inversesqrt(max(d2, 1e-30));
+    L = toLight * invD;
+    if (lightAttenuated(i)) {
+      float d = d2 * invD;
+      vec3 abc = lightAttenuation(i);
+      att = 1.0 / max(abc.x + d * (abc.y + abc.z * d), MIN_DENOMINATOR);
+    }
+    if (lightGltfFalloff(i)) {
+      float range = lightRange(i);
+      float r = d2 * invD / max(range, 1e-30);
+      att *= range > 0.0 ? clamp(1.0 - (r * r) * (r * r), 0.0, 1.0) : 1.0;
+    }
+    if (kind == LIGHT_SPOT) {
+      float c = dot(-L, lightSpotDirection(i));
+      if (lightGltfFalloff(i)) {
+        float cosOuter = lightCosCutoff(i);
+        float width = max(lightCosInner(i) - cosOuter, 0.001);
+        float t = clamp((c - cosOuter) / width, 0.0, 1.0);
+        spot = t * t;
+      } else {
+        spot = c >= lightCosCutoff(i) ? definedPow(c, lightSpotExponent(i)) : 0.0;
+      }
+    }
+  }
+  factor = att * spot;
+}
+
 #if !defined(FACET_FRAGMENT_STAGE) || FACET_PACKED_SLOTS == 0
 // Gouraud's and Flat's lighting, kept in two parts (docs/SHADING_MODEL.md): D, every ambient
 // and diffuse term (rgb; a = k_d.a), and S, every specular term. The material is the object
@@ -93,41 +134,10 @@ void shadeSplit(vec3 P, vec3 rawN, bool back, out vec4 D, out vec3 S) {
   vec3 s = lobeAmbient * ambientSum;
 
   for (uint i = 0u; i < LIGHT_COUNT; ++i) {
-    uint kind = lightKind(i);
     vec3 L;
-    float att = 1.0;
-    float spot = 1.0;
-    bool atPoint = false;
-    if (kind == LIGHT_DIRECTIONAL) {
-      L = lightPosition(i);
-    } else {
-      vec3 toLight = lightPosition(i) - P;
-      float d2 = dot(toLight, toLight);
-      atPoint = d2 < LIGHT_AT_POINT * LIGHT_AT_POINT;
-      float invD = inversesqrt(max(d2, 1e-30));
-      L = toLight * invD;
-      if (lightAttenuated(i)) {
-        float dist = d2 * invD;
-        vec3 abc = lightAttenuation(i);
-        att = 1.0 / max(abc.x + dist * (abc.y + abc.z * dist), MIN_DENOMINATOR);
-      }
-      if (lightGltfFalloff(i)) {
-        float range = lightRange(i);
-        float r = d2 * invD / max(range, 1e-30);
-        att *= range > 0.0 ? clamp(1.0 - (r * r) * (r * r), 0.0, 1.0) : 1.0;
-      }
-      if (kind == LIGHT_SPOT) {
-        float c = dot(-L, lightSpotDirection(i));
-        if (lightGltfFalloff(i)) {
-          float cosOuter = lightCosCutoff(i);
-          float width = max(lightCosInner(i) - cosOuter, 0.001);
-          float t = clamp((c - cosOuter) / width, 0.0, 1.0);
-          spot = t * t;
-        } else {
-          spot = c >= lightCosCutoff(i) ? definedPow(c, lightSpotExponent(i)) : 0.0;
-        }
-      }
-    }
+    float factor;
+    bool atPoint;
+    lightAt(i, P, L, factor, atPoint);
     vec3 lightAmbient = lightPlain(i) ? vec3(0.0) : frame.lights[i].ambient.rgb;
     vec3 ambient = ka * lightAmbient;
     float ln = dot(L, N);
@@ -138,9 +148,9 @@ void shadeSplit(vec3 P, vec3 rawN, bool back, out vec4 D, out vec3 S) {
     float highlight = definedPow(nh, shininess(i, back));
     bool lit = hasNormal && ln > 0.0 && h2 >= ZERO_LENGTH2;
     vec3 specularTerm = (lit ? highlight * norm : 0.0) * specularProduct(i, back);
-    d += atPoint ? ambient : att * spot * diffuseTerm;
+    d += atPoint ? ambient : factor * diffuseTerm;
     s += atPoint ? lobeAmbient * lightAmbient
-                 : att * spot * (specularTerm + lobeAmbient * lightAmbient);
+                 : factor * (specularTerm + lobeAmbient * lightAmbient);
   }
   D = vec4(clamp(d, 0.0, MAX_UNCLAMPED), materialAlpha(back));
   S = clamp(s, 0.0, MAX_UNCLAMPED);
@@ -180,41 +190,10 @@ vec4 shadeSurface(vec3 P, vec3 rawN, bool back, SurfacePoint m) {
   vec3 color = m.ke + ka * constantTerm(back);
 
   for (uint i = 0u; i < LIGHT_COUNT; ++i) {
-    uint kind = lightKind(i);
     vec3 L;
-    float att = 1.0;
-    float spot = 1.0;
-    bool atPoint = false;
-    if (kind == LIGHT_DIRECTIONAL) {
-      L = lightPosition(i);
-    } else {
-      vec3 toLight = lightPosition(i) - P;
-      float d2 = dot(toLight, toLight);
-      atPoint = d2 < LIGHT_AT_POINT * LIGHT_AT_POINT;
-      float invD = inversesqrt(max(d2, 1e-30));
-      L = toLight * invD;
-      if (lightAttenuated(i)) {
-        float d = d2 * invD;
-        vec3 abc = lightAttenuation(i);
-        att = 1.0 / max(abc.x + d * (abc.y + abc.z * d), MIN_DENOMINATOR);
-      }
-      if (lightGltfFalloff(i)) {
-        float range = lightRange(i);
-        float r = d2 * invD / max(range, 1e-30);
-        att *= range > 0.0 ? clamp(1.0 - (r * r) * (r * r), 0.0, 1.0) : 1.0;
-      }
-      if (kind == LIGHT_SPOT) {
-        float c = dot(-L, lightSpotDirection(i));
-        if (lightGltfFalloff(i)) {
-          float cosOuter = lightCosCutoff(i);
-          float width = max(lightCosInner(i) - cosOuter, 0.001);
-          float t = clamp((c - cosOuter) / width, 0.0, 1.0);
-          spot = t * t;
-        } else {
-          spot = c >= lightCosCutoff(i) ? definedPow(c, lightSpotExponent(i)) : 0.0;
-        }
-      }
-    }
+    float factor;
+    bool atPoint;
+    lightAt(i, P, L, factor, atPoint);
     vec3 ambient = lightPlain(i) ? vec3(0.0) : ka * ambientProduct(i, back);
     float ln = dot(L, N);
     vec3 term = ambient + (hasNormal ? max(ln, 0.0) : 0.0) * m.kd * diffuseProduct(i, back);
@@ -224,7 +203,7 @@ vec4 shadeSurface(vec3 P, vec3 rawN, bool back, SurfacePoint m) {
     float highlight = definedPow(nh, m.shininess);
     bool lit = hasNormal && ln > 0.0 && h2 >= ZERO_LENGTH2;
     term += (lit ? highlight : 0.0) * ks * specularProduct(i, back);
-    color += atPoint ? ambient : att * spot * term;
+    color += atPoint ? ambient : factor * term;
   }
   return vec4(clamp(color, 0.0, MAX_UNCLAMPED), m.alpha);
 }
