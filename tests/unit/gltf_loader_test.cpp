@@ -47,21 +47,7 @@ std::string trianglePositions() {
   return std::string(reinterpret_cast<const char*>(p), sizeof p);
 }
 
-std::string base64(const std::string& bytes) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const auto byte = [&](std::size_t k) {
-      return k < bytes.size() ? static_cast<unsigned char>(bytes[k]) : 0u;
-    };
-    const unsigned n = byte(i) << 16 | byte(i + 1) << 8 | byte(i + 2);
-    out += table[(n >> 18) & 63];
-    out += table[(n >> 12) & 63];
-    out += i + 1 < bytes.size() ? table[(n >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? table[n & 63] : '=';
-  }
-  return out;
-}
+using test::base64;  // tests/support/gltf_writer.hpp
 
 // One triangle (or `count` positions) on node 0 of scene 0, the buffer given by `uri`.
 Json triangleDocument(const std::string& uri, int mode = 4) {
