@@ -37,6 +37,13 @@ target_link_libraries(facet_engine
           $<BUILD_INTERFACE:PkgConfig::LIBDEFLATE> $<INSTALL_INTERFACE:Facet::libdeflate>
           ${CMAKE_DL_LIBS})
 
+# The engine's internal headers (engine/src) for the programs and tests of this tree that exercise
+# what users do not see (the automatic choice's model and candidates: apps/facet_study, the unit
+# and device tests). Build tree only: neither installed nor exported.
+add_library(facet_engine_internal INTERFACE)
+target_include_directories(facet_engine_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(facet_engine_internal INTERFACE facet_engine)
+
 # OpenImageIO only in the image module, loaded at run time (src/image_io.cpp), so that programs
 # do not load its ~250 shared libraries before main(). Same sanitizer flags as the engine.
 # Installed at lib/facet/, where the installed programs look for it (../lib/facet from bin/).

@@ -6,8 +6,8 @@ include(GoogleTest)
 # Tests that need no Vulkan device: geometry, scene files, the oracle itself.
 file(GLOB FACET_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(facet_unit_tests ${FACET_UNIT_TESTS})
-target_link_libraries(facet_unit_tests PRIVATE facet::engine facet_oracle facet_warnings
-                                               GTest::gtest GTest::gtest_main)
+target_link_libraries(facet_unit_tests PRIVATE facet::engine facet_engine_internal facet_oracle
+                                               facet_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(facet_unit_tests PRIVATE
   FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(facet_unit_tests DISCOVERY_TIMEOUT 60)
@@ -17,8 +17,8 @@ gtest_discover_tests(facet_unit_tests DISCOVERY_TIMEOUT 60)
 file(GLOB FACET_GPU_TESTS CONFIGURE_DEPENDS gpu/*.cpp)
 add_executable(facet_gpu_tests ${FACET_GPU_TESTS} support/gpu_test.cpp support/image_compare.cpp)
 target_include_directories(facet_gpu_tests PRIVATE support)
-target_link_libraries(facet_gpu_tests PRIVATE facet::engine facet_oracle facet_warnings
-                                              GTest::gtest GTest::gtest_main)
+target_link_libraries(facet_gpu_tests PRIVATE facet::engine facet_engine_internal facet_oracle
+                                              facet_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(facet_gpu_tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    FACET_CLI="$<TARGET_FILE:facet>")
 add_dependencies(facet_gpu_tests facet)

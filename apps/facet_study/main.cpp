@@ -27,6 +27,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "auto/auto_candidates.hpp"
+#include "auto/auto_features.hpp"
+#include "auto/auto_model.hpp"
+#include "auto/tessellation_ladder.hpp"
 #include "command_line.hpp"
 #include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
@@ -585,7 +589,7 @@ int runOutlineCases(const fs::path& scenePath, int size, const fs::path& out) {
             std::isinf(outline) ? "ignored" : std::to_string(outline).substr(0, 3).c_str(),
             scene.objects[choice.object].name.c_str(), facet::toString(choice.method),
             facet::tessellationText(choice.shape).c_str(),
-            static_cast<unsigned long long>(choice.features.triangles), choice.predictedError,
+            static_cast<unsigned long long>(choice.triangles), choice.predictedError,
             choice.predictedOutlinePx, error.p99, measured.maxPx, measured.p99Px, measured.meanPx,
             chooseMs);
         csv << row << '\n';

@@ -9,6 +9,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "auto/auto_features.hpp"
+#include "auto/tessellation_ladder.hpp"
 #include "facet/auto_method.hpp"
 #include "facet_oracle/error_metrics.hpp"
 #include "facet_oracle/ray_caster.hpp"

@@ -11,6 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "../../apps/facet_study/outline_measure.hpp"
+#include "auto/auto_candidates.hpp"
+#include "auto/auto_features.hpp"
+#include "auto/tessellation_ladder.hpp"
 #include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
 #include "facet/mesh.hpp"

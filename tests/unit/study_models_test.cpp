@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "auto/auto_candidates.hpp"
+#include "auto/auto_features.hpp"
+#include "auto/auto_model.hpp"
+#include "auto/tessellation_ladder.hpp"
 #include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
 #include "facet/mesh.hpp"

@@ -14,8 +14,12 @@
 #include <glm/gtc/matrix_access.hpp>
 #include <nlohmann/json.hpp>
 
+#include "auto/auto_candidates.hpp"
+#include "auto/auto_features.hpp"
+#include "auto/auto_model.hpp"
 #include "auto/error_estimate.hpp"
 #include "auto/outline_estimate.hpp"
+#include "auto/tessellation_ladder.hpp"
 #include "facet/errors.hpp"
 #include "geometry/normal_matrix.hpp"
 
@@ -480,7 +484,7 @@ AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& can
       c.method = method;
       c.shape = candidate.shape;
       c.mesh = candidate.mesh;
-      c.features = candidate.features;
+      c.triangles = candidate.features.triangles;
       c.predictedError = model.predictError(method, candidate.features);
       c.predictedMs = model.predictMs(method, candidate.features);
       c.errorIndex = model.errorIndex(method, candidate.features);
@@ -509,9 +513,14 @@ AutoChoice chooseAmong(std::size_t object, const std::vector<AutoCandidate>& can
 }
 
 std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
-                                            double tolerance, const AutoModel& model) {
+                                            double tolerance) {
   return chooseAutomatically(scene, width, height,
-                             AutoTolerances{tolerance, kDefaultOutlineTolerancePx}, model);
+                             AutoTolerances{tolerance, kDefaultOutlineTolerancePx});
+}
+
+std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
+                                            const AutoTolerances& tolerances) {
+  return chooseAutomatically(scene, width, height, tolerances, fittedAutoModel());
 }
 
 std::vector<AutoChoice> chooseAutomatically(const Scene& scene, int width, int height,
@@ -590,7 +599,7 @@ std::string describeChoice(const Scene& scene, const AutoChoice& choice,
                 "%s: %s, %s (%llu triangles): predicted p99 %.2f/255 %s %g, z %.3g, %.2f ms; "
                 "outline %.2f px (p99 %.2f) %s%s",
                 name.c_str(), toString(choice.method), tessellationText(choice.shape).c_str(),
-                static_cast<unsigned long long>(choice.features.triangles), choice.predictedError,
+                static_cast<unsigned long long>(choice.triangles), choice.predictedError,
                 interiorMet ? "<=" : ">", tolerances.interiorP99, choice.errorIndex,
                 choice.predictedMs, choice.predictedOutlinePx, choice.predictedOutlineP99Px,
                 outline,
