@@ -43,6 +43,8 @@ file(RELATIVE_PATH FACET_BIN_TO_LIB "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INST
 set(CMAKE_INSTALL_RPATH "$ORIGIN/${FACET_BIN_TO_LIB}")
 # The image module's place under the prefix: the programs look in ../lib/facet from bin/.
 set(FACET_IMAGE_MODULE_DIR lib/facet)
+# The Debian package's prefix (CPACK_PACKAGING_INSTALL_PREFIX in cmake/FacetPackaging.cmake).
+set(FACET_PACKAGE_PREFIX /usr)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)

@@ -5,7 +5,7 @@
 include(CMakePackageConfigHelpers)
 
 # The tools. They find the image module at ../lib/facet from their own directory, so the
-# installed tree can be moved (engine/src/image_io.cpp).
+# installed tree can be moved (engine/src/image_module_loader.cpp).
 set(FACET_INSTALLED_TOOLS facet facet_batch facet_view facet_bench)
 if(FACET_BUILD_STUDY)
   list(APPEND FACET_INSTALLED_TOOLS facet_study)
@@ -60,7 +60,7 @@ set(CPACK_PACKAGE_CONTACT "Facet developers <facet@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_PACKAGING_INSTALL_PREFIX ${FACET_PACKAGE_PREFIX})
 set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "Facet developers <facet@localhost>")

@@ -44,8 +44,8 @@ add_library(facet_engine_internal INTERFACE)
 target_include_directories(facet_engine_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(facet_engine_internal INTERFACE facet_engine)
 
-# OpenImageIO only in the image module, loaded at run time (src/image_io.cpp), so that programs
-# do not load its ~250 shared libraries before main(). Same sanitizer flags as the engine.
+# OpenImageIO only in the image module, loaded at run time (src/image_module_loader.cpp), so that
+# programs do not load its ~250 shared libraries before main(). Same sanitizer flags as the engine.
 # Installed at lib/facet/, where the installed programs look for it (../lib/facet from bin/).
 add_library(facet_image_io MODULE image_io_module/image_io_module.cpp)
 target_include_directories(facet_image_io PRIVATE include src)
@@ -53,9 +53,12 @@ target_link_libraries(facet_image_io PRIVATE facet_warnings PkgConfig::OIIO)
 set_target_properties(facet_image_io PROPERTIES OUTPUT_NAME facet_image_io
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_dependencies(facet_engine facet_image_io)
-set_property(SOURCE src/image_io.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+# Where the loader looks (src/image_module_loader.cpp): beside the program or the shared engine,
+# then the build tree, this build's install prefix and the Debian package's (/usr, CPack).
+set_property(SOURCE src/image_module_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              "FACET_IMAGE_MODULE_BUILD_PATH=\"$<TARGET_FILE:facet_image_io>\""
-             "FACET_IMAGE_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_PREFIX}/${FACET_IMAGE_MODULE_DIR}/$<TARGET_FILE_NAME:facet_image_io>\"")
+             "FACET_IMAGE_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_PREFIX}/${FACET_IMAGE_MODULE_DIR}/$<TARGET_FILE_NAME:facet_image_io>\""
+             "FACET_IMAGE_MODULE_PACKAGE_PATH=\"${FACET_PACKAGE_PREFIX}/${FACET_IMAGE_MODULE_DIR}/$<TARGET_FILE_NAME:facet_image_io>\"")
 
 install(TARGETS facet_engine EXPORT FacetTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development

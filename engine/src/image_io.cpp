@@ -18,6 +18,7 @@
 #include "facet/errors.hpp"
 #include "facet/image.hpp"
 #include "image_io_module.hpp"
+#include "image_module_loader.hpp"
 #include "png_io.hpp"
 
 namespace facet {
@@ -54,109 +55,6 @@ const char* toString(PngFilter filter) {
 
 namespace {
 
-// ---- The image module (libfacet_image_io.so), loaded once, on first use or by preloadImageIo().
-
-constexpr const char* kModuleName = "libfacet_image_io.so";
-
-std::vector<std::filesystem::path> moduleCandidates() {
-  if (const char* chosen = std::getenv("FACET_IMAGE_MODULE"); chosen && *chosen) return {chosen};
-  std::vector<std::filesystem::path> paths;
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    paths.push_back(exe.parent_path() / kModuleName);
-    paths.push_back(exe.parent_path().parent_path() / "lib" / "facet" / kModuleName);
-  }
-#ifdef FACET_IMAGE_MODULE_BUILD_PATH
-  paths.emplace_back(FACET_IMAGE_MODULE_BUILD_PATH);
-#endif
-  // A program of its own, linked to an installed engine: the module where Facet was installed.
-#ifdef FACET_IMAGE_MODULE_INSTALL_PATH
-  paths.emplace_back(FACET_IMAGE_MODULE_INSTALL_PATH);
-#endif
-  return paths;
-}
-
-struct Module {
-  const image_module::Table* table = nullptr;
-  std::string why;  // when table is null: what was tried and why each failed
-};
-
-Module loadModule() {
-  std::string tried;
-  for (const std::filesystem::path& path : moduleCandidates()) {
-    if (!tried.empty()) tried += "; ";
-    std::error_code error;
-    if (!std::filesystem::exists(path, error)) {
-      tried += path.string() + " (no such file)";
-      continue;
-    }
-    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      const char* why = ::dlerror();
-      tried += path.string() + " (" + (why ? why : "dlopen failed") + ")";
-      continue;
-    }
-    void* symbol = ::dlsym(handle, FACET_IMAGE_MODULE_ENTRY);
-    FacetImageModuleEntry entry = nullptr;
-    static_assert(sizeof entry == sizeof symbol);
-    std::memcpy(&entry, &symbol, sizeof entry);
-    const image_module::Table* table = entry ? entry() : nullptr;
-    if (table == nullptr || table->version != image_module::kVersion) {
-      tried += path.string() + " (not a Facet image module of version " +
-               std::to_string(image_module::kVersion) + ")";
-      ::dlclose(handle);
-      continue;
-    }
-    return {table, ""};  // never closed: it stays for the life of the process
-  }
-  return {nullptr, tried};
-}
-
-class ModuleLoader {
- public:
-  ~ModuleLoader() {
-    std::lock_guard lock(mutex_);
-    if (thread_.joinable()) thread_.join();
-  }
-
-  void startInBackground() {
-    std::lock_guard lock(mutex_);
-    if (started_) return;
-    started_ = true;
-    thread_ = std::thread([this] { module(); });
-  }
-
-  // Blocks until the module is loaded (here or by the background thread).
-  const Module& module() {
-    std::call_once(once_, [this] { module_ = loadModule(); });
-    return module_;
-  }
-
- private:
-  std::mutex mutex_;
-  bool started_ = false;
-  std::thread thread_;
-  std::once_flag once_;
-  Module module_;
-};
-
-ModuleLoader& loader() {
-  static ModuleLoader instance;
-  return instance;
-}
-
-const image_module::Table& imageModule() {
-  const Module& m = loader().module();
-  if (m.table == nullptr)
-    throw std::runtime_error(std::string("cannot load Facet's image module ") + kModuleName +
-                             ", which reads and writes every image file; it belongs beside the "
-                             "program, in ../lib/facet from it or in Facet's installed lib/facet "
-                             "(FACET_IMAGE_MODULE names another); tried: " +
-                             m.why);
-  return *m.table;
-}
-
 // OpenImageIO's "png:filter" takes libpng's PNG_FILTER_* bits; 0 leaves libpng's adaptive choice.
 int pngFilterBits(PngFilter filter) {
   switch (filter) {
@@ -191,10 +89,6 @@ bool hasExtension(const std::filesystem::path& path, std::initializer_list<const
 }
 
 }  // namespace
-
-void preloadImageIo() {
-  loader().startInBackground();
-}
 
 bool writeNeedsImageModule(const std::filesystem::path& path, OutputFormat format) {
   return format == OutputFormat::Rgba32F || !hasExtension(path, {".png"});

@@ -9,7 +9,8 @@ if(FACET_FUZZ)
   # glTF textures are decoded through the image module (image_io.cpp, which also holds the
   # engine's PNG writer and reader), as in the engine.
   list(APPEND loader_sources ${engine}/src/errors.cpp ${engine}/src/limits.cpp
-       ${engine}/src/image_io.cpp ${engine}/src/png_io.cpp)
+       ${engine}/src/image_io.cpp ${engine}/src/image_module_loader.cpp
+       ${engine}/src/png_io.cpp)
   find_package(PkgConfig REQUIRED)
   find_package(PNG REQUIRED)
   find_package(Threads REQUIRED)
@@ -30,7 +31,7 @@ if(FACET_FUZZ)
   target_link_libraries(facet_image_io PRIVATE PkgConfig::OIIO)
   set_target_properties(facet_image_io PROPERTIES CXX_VISIBILITY_PRESET hidden
                         VISIBILITY_INLINES_HIDDEN ON)
-  set_property(SOURCE ${engine}/src/image_io.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  set_property(SOURCE ${engine}/src/image_module_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
                "FACET_IMAGE_MODULE_BUILD_PATH=\"$<TARGET_FILE:facet_image_io>\"")
   add_dependencies(facet_loaders facet_image_io)
 

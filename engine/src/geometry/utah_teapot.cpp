@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: MIT
+// Over 500 lines on purpose: almost all of it is the teapot's control-point table (32 patches x
+// 16 points), data rather than code; the code is the last 20 lines.
 // The Utah (Newell) teapot, embedded so that no file is read at run time: the 32 bicubic
 // patches of assets/teapot.bpt (public domain; see assets/teapot.md), Z up, control points row
 // by row, exactly as written there, transcribed mechanically; if that file changes, regenerate
