@@ -10,14 +10,11 @@
 
 #include "facet/errors.hpp"
 #include "facet/mesh.hpp"
+#include "geometry/face_normal.hpp"
 
 namespace facet {
 namespace {
 
-// A triangle whose cross product is this small relative to its longest edge squared is
-// degenerate: its direction would be rounding noise (e.g. the south-pole row of a UV sphere,
-// whose positions differ by ~1e-16).
-constexpr double kDegenerateRelativeArea = 1e-12;
 // A summed normal this small relative to the sum of the contributions' lengths has cancelled
 // out (e.g. a vertex shared by two opposite faces); it gets the zero normal.
 constexpr double kCancelledRelativeLength = 1e-9;
@@ -52,16 +49,13 @@ void computeVertexNormals(Mesh& mesh, NormalWeighting weighting) {
     const glm::dvec3 p[3] = {glm::dvec3(mesh.positions[index[0]]),
                              glm::dvec3(mesh.positions[index[1]]),
                              glm::dvec3(mesh.positions[index[2]])};
-    const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
-    const double doubleArea = glm::length(cross);
-    const double longestEdgeSquared =
-        std::max({glm::dot(p[1] - p[0], p[1] - p[0]), glm::dot(p[2] - p[1], p[2] - p[1]),
-                  glm::dot(p[0] - p[2], p[0] - p[2])});
-    if (!std::isfinite(doubleArea) ||
-        !(doubleArea > kDegenerateRelativeArea * longestEdgeSquared)) {
-      continue;
-    }
-    const glm::dvec3 unit = cross / doubleArea;
+    // A face whose direction is rounding noise adds nothing (face_normal.hpp).
+    const geometry::FaceNormal face =
+        geometry::faceNormal(p[0], p[1], p[2], geometry::DegenerateFace::RoundingNoise);
+    if (face.degenerate) continue;
+    const glm::dvec3& cross = face.cross;
+    const double doubleArea = face.doubleArea;
+    const glm::dvec3 unit = face.unit();
     for (int corner = 0; corner < 3; ++corner) {
       glm::dvec3 contribution;
       switch (weighting) {

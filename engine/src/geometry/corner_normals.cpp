@@ -1,4 +1,5 @@
-#include "gltf/remesh.hpp"
+// SPDX-License-Identifier: MIT
+#include "geometry/corner_normals.hpp"
 
 #include <array>
 #include <cmath>
@@ -12,7 +13,9 @@
 
 #include <glm/geometric.hpp>
 
-namespace facet::gltf {
+#include "geometry/face_normal.hpp"
+
+namespace facet::geometry {
 
 namespace {
 
@@ -52,12 +55,10 @@ Mesh flatMesh(const Mesh& source) {
   Mesh mesh;
   mesh.positions.reserve(triangles.size());
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-    const glm::dvec3 a(positions[triangles[t]]), b(positions[triangles[t + 1]]),
-        c(positions[triangles[t + 2]]);
-    const glm::dvec3 cross = glm::cross(b - a, c - a);
-    const double length = glm::length(cross);
-    const glm::vec3 normal =
-        length > 0.0 && std::isfinite(length) ? glm::vec3(cross / length) : glm::vec3(0.0f);
+    const glm::vec3 normal(
+        faceNormal(glm::dvec3(positions[triangles[t]]), glm::dvec3(positions[triangles[t + 1]]),
+                   glm::dvec3(positions[triangles[t + 2]]), DegenerateFace::ZeroArea)
+            .unit());
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t original = triangles[t + static_cast<std::size_t>(k)];
       mesh.indices.push_back(static_cast<std::uint32_t>(mesh.positions.size()));
@@ -95,15 +96,15 @@ std::optional<Mesh> smoothMesh(const Mesh& source, float creaseAngleDegrees,
     }
   }
   const std::size_t faceCount = triangles.size() / 3;
-  std::vector<glm::dvec3> faceNormal(faceCount);
+  std::vector<glm::dvec3> unitNormal(faceCount);  // zero for a degenerate face
   std::vector<std::vector<std::uint32_t>> facesAt(welded.size());
   std::uint64_t work = 0;
   for (std::size_t f = 0; f < faceCount; ++f) {
-    const glm::dvec3 a(positions[triangles[3 * f]]), b(positions[triangles[3 * f + 1]]),
-        c(positions[triangles[3 * f + 2]]);
-    const glm::dvec3 cross = glm::cross(b - a, c - a);
-    const double length = glm::length(cross);
-    faceNormal[f] = length > 0.0 && std::isfinite(length) ? cross / length : glm::dvec3(0.0);
+    unitNormal[f] =
+        faceNormal(glm::dvec3(positions[triangles[3 * f]]),
+                   glm::dvec3(positions[triangles[3 * f + 1]]),
+                   glm::dvec3(positions[triangles[3 * f + 2]]), DegenerateFace::ZeroArea)
+            .unit();
     for (int k = 0; k < 3; ++k) {
       auto& list = facesAt[weldOf[triangles[3 * f + static_cast<std::size_t>(k)]]];
       work += list.size();
@@ -120,8 +121,8 @@ std::optional<Mesh> smoothMesh(const Mesh& source, float creaseAngleDegrees,
       const std::uint32_t original = triangles[3 * f + static_cast<std::size_t>(k)];
       glm::dvec3 sum(0.0);
       for (std::uint32_t g : facesAt[weldOf[original]]) {
-        if (faceNormal[g] == glm::dvec3(0.0)) continue;
-        if (g == f || glm::dot(faceNormal[g], faceNormal[f]) >= cosCrease) sum += faceNormal[g];
+        if (unitNormal[g] == glm::dvec3(0.0)) continue;
+        if (g == f || glm::dot(unitNormal[g], unitNormal[f]) >= cosCrease) sum += unitNormal[g];
       }
       const double length = glm::length(sum);
       const glm::vec3 normal = length > 1e-12 ? glm::vec3(sum / length) : glm::vec3(0.0f);
@@ -140,17 +141,4 @@ std::optional<Mesh> smoothMesh(const Mesh& source, float creaseAngleDegrees,
   return mesh;
 }
 
-Mesh mirroredMesh(const Mesh& mesh) {
-  Mesh mirrored = mesh;
-  for (glm::vec3& v : mirrored.positions) v.x = -v.x;
-  for (glm::vec3& n : mirrored.normals) n.x = -n.x;
-  for (glm::vec4& t : mirrored.tangents) {
-    t.x = -t.x;
-    t.w = -t.w;
-  }
-  for (std::size_t t = 0; t + 2 < mirrored.indices.size(); t += 3)
-    std::swap(mirrored.indices[t + 1], mirrored.indices[t + 2]);
-  return mirrored;
-}
-
-}  // namespace facet::gltf
+}  // namespace facet::geometry

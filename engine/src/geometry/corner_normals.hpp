@@ -1,7 +1,10 @@
-// The new vertex sets a glTF primitive may need before it is drawn (docs/GLTF.md, "Missing
-// normals", "Mirroring nodes"). Each carries the surface attributes (texture coordinates, vertex
-// colours, tangents) along with the positions, so that a vertex made for a corner has its
-// corner's attributes, and vertices are welded only where every attribute agrees.
+// SPDX-License-Identifier: MIT
+// Normals for a mesh that has none, as new vertex sets (docs/GLTF.md, "Missing normals"): flat
+// (each triangle's own normal at its three corners, glTF's rule) and smooth with a crease angle
+// (the lecture's vertex normal over the faces that share a position and do not meet at a
+// sharper angle). Each new vertex carries its corner's surface attributes (texture coordinates,
+// vertex colours), so that vertices are welded only where every attribute agrees. A face is
+// degenerate by face_normal.hpp's rule, DegenerateFace::ZeroArea.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +12,7 @@
 
 #include "facet/mesh.hpp"
 
-namespace facet::gltf {
+namespace facet::geometry {
 
 // One vertex per corner of `source`'s triangle list, each with its triangle's unit normal (zero
 // for a degenerate triangle) and the corner's texture coordinates and colour. source.normals and
@@ -24,12 +27,4 @@ Mesh flatMesh(const Mesh& source);
 // position); tangents are not carried (as for flatMesh).
 std::optional<Mesh> smoothMesh(const Mesh& source, float creaseAngleDegrees, std::uint64_t maxWork);
 
-// The mesh reflected in x with its winding reversed: drawn under world * diag(-1, 1, 1) it
-// covers what the original covers under a mirroring world, counter-clockwise in front. Positions
-// and normals have x negated; a tangent is a direction, so its x is negated too, and its
-// handedness w flips, because the reflection reverses orientation: with N' = M N and T' = M T
-// (M = diag(-1, 1, 1)), w' cross(N', T') = -w' M cross(N, T), which is M times the original
-// bitangent w cross(N, T) exactly when w' = -w.
-Mesh mirroredMesh(const Mesh& mesh);
-
-}  // namespace facet::gltf
+}  // namespace facet::geometry
