@@ -26,7 +26,10 @@ Most validator cases hold meshes that no node uses, or no mesh at all, so that a
 are refused as empty whatever their errors. With --adopt each case is also run a second time
 with its unused meshes placed on new root nodes (and, when it has no mesh, with one extra
 triangle of its own buffer), so that Facet reads what the validator read; the copy is written
-beside the case (relative URIs keep working) and removed afterwards.
+beside the case (relative URIs keep working) and removed afterwards. The adopted run's verdict
+counts only for a case that as written was refused as empty (what it adds can make a dangling
+index resolve); where the added triangle fills the very array the validator calls empty, the
+adopted verdict says nothing about that rule.
 
     scripts/gltf_corpus_probe.py CORPUS --facet build/rel/apps/facet/facet --adopt \\
         --tsv results.tsv --summary summary.md
@@ -37,6 +40,7 @@ valid files refused, both per validator error code.
 import argparse
 import base64
 import collections
+import csv
 import json
 import os
 import pathlib
@@ -205,7 +209,18 @@ def main():
                         help="also run each case with its unused meshes on nodes")
     parser.add_argument("--tsv", type=pathlib.Path, help="per-case table")
     parser.add_argument("--summary", type=pathlib.Path, help="totals as Markdown")
+    parser.add_argument("--from-tsv", type=pathlib.Path,
+                        help="summarise an earlier run's per-case table instead of running")
     args = parser.parse_args()
+
+    if args.from_tsv:
+        with args.from_tsv.open(encoding="utf-8") as table:
+            rows = list(csv.DictReader(table, delimiter="\t"))
+        text = summarise(rows, any(r["adopted_outcome"] for r in rows))
+        print(text)
+        if args.summary:
+            args.summary.write_text(text, encoding="utf-8")
+        return 0
 
     cases = sorted(p for p in args.corpus.rglob("*")
                    if p.suffix in (".gltf", ".glb") and not p.name.startswith(".probe-"))
@@ -266,8 +281,10 @@ def main():
 
 
 def final(row, adopt):
-    """The outcome that counts: the adopted run's where there was one."""
-    if adopt and row["adopted_outcome"] not in ("", "same"):
+    """The outcome that counts. The adopted run's only where the file as written was refused as
+    empty: the nodes, buffer and accessor it adds can make a dangling index resolve, so a file
+    refused by a rule as written must keep that verdict."""
+    if adopt and row["outcome"] == "refused-empty" and row["adopted_outcome"] not in ("", "same"):
         return row["adopted_outcome"]
     return row["outcome"]
 
