@@ -22,3 +22,12 @@ const char* resultName(VkResult result);
     if (facet_vk_result_ != VK_SUCCESS)                                           \
       ::facet::vk::throwVulkanError(#call, facet_vk_result_, __FILE__, __LINE__); \
   } while (false)
+
+// The same for a result kept from an earlier call (one that needs something done before the
+// throw); `name` is the call's name, which the message gives, e.g. "vkWaitForFences".
+#define FACET_VK_CHECK_RESULT(name, result)                                      \
+  do {                                                                           \
+    const VkResult facet_vk_result_ = (result);                                  \
+    if (facet_vk_result_ != VK_SUCCESS)                                          \
+      ::facet::vk::throwVulkanError(name, facet_vk_result_, __FILE__, __LINE__); \
+  } while (false)

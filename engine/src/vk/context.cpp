@@ -108,18 +108,22 @@ Context::Context(const ContextOptions& options) : options_(options) {
   info.ppEnabledLayerNames = layers.data();
   info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
-  const VkResult created = vkCreateInstance(&info, nullptr, &instance_);
+  VkInstance instance = VK_NULL_HANDLE;
+  const VkResult created = vkCreateInstance(&info, nullptr, &instance);
   if (created == VK_ERROR_INCOMPATIBLE_DRIVER || created == VK_ERROR_INITIALIZATION_FAILED)
     throw DeviceError(std::string("no Vulkan 1.3 driver found (vkCreateInstance: ") +
                       resultName(created) +
                       "); on Debian install mesa-vulkan-drivers for lavapipe");
-  FACET_VK_CHECK(created);
+  FACET_VK_CHECK_RESULT("vkCreateInstance", created);
+  instance_ = Instance(instance);
 
   if (options_.validation) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
     if (create == nullptr) throw DeviceError("VK_EXT_debug_utils is not available");
-    FACET_VK_CHECK(create(instance_, &messengerInfo, nullptr, &messenger_));
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    FACET_VK_CHECK(create(instance, &messengerInfo, nullptr, &messenger));
+    messenger_ = DebugMessenger(instance, messenger);
   }
 
   const char* env = std::getenv("FACET_DEVICE");
@@ -131,8 +135,7 @@ Context::Context(const ContextOptions& options) : options_(options) {
   vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice_, &familyCount, families.data());
   bool found = false;
   for (std::uint32_t i = 0; i < familyCount; ++i) {
-    const bool presents =
-        !options_.canPresent || options_.canPresent(instance_, physicalDevice_, i);
+    const bool presents = !options_.canPresent || options_.canPresent(instance, physicalDevice_, i);
     if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && presents) {
       queueFamily_ = i;
       found = true;
@@ -182,28 +185,17 @@ Context::Context(const ContextOptions& options) : options_(options) {
     deviceInfo.enabledExtensionCount = 1;
     deviceInfo.ppEnabledExtensionNames = &swapchainExtension;
   }
-  FACET_VK_CHECK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_));
-  vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
-}
-
-Context::~Context() {
-  if (device_ != VK_NULL_HANDLE) {
-    vkDeviceWaitIdle(device_);
-    vkDestroyDevice(device_, nullptr);
-  }
-  if (messenger_ != VK_NULL_HANDLE) {
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroy != nullptr) destroy(instance_, messenger_, nullptr);
-  }
-  if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
+  VkDevice device = VK_NULL_HANDLE;
+  FACET_VK_CHECK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device));
+  device_ = Device(device);
+  vkGetDeviceQueue(device, queueFamily_, 0, &queue_);
 }
 
 void Context::pickPhysicalDevice(const std::string& selection) {
   std::uint32_t count = 0;
-  FACET_VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
+  FACET_VK_CHECK(vkEnumeratePhysicalDevices(instance_.get(), &count, nullptr));
   std::vector<VkPhysicalDevice> devices(count);
-  FACET_VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+  FACET_VK_CHECK(vkEnumeratePhysicalDevices(instance_.get(), &count, devices.data()));
   if (devices.empty())
     throw DeviceError("no Vulkan device found; on Debian install mesa-vulkan-drivers (lavapipe)");
 

@@ -10,6 +10,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/handle.hpp"
+
 namespace facet::vk {
 
 struct ContextOptions {
@@ -28,16 +30,18 @@ struct ContextOptions {
 
 class Context {
  public:
+  // Every Vulkan object it creates is held by an owner (vk/handle.hpp), so a throw at any step
+  // of the constructor destroys what the steps before it made.
   explicit Context(const ContextOptions& options);
-  ~Context();
+  ~Context() = default;
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
   Context(Context&&) = delete;
   Context& operator=(Context&&) = delete;
 
-  VkInstance instance() const { return instance_; }
+  VkInstance instance() const { return instance_.get(); }
   VkPhysicalDevice physicalDevice() const { return physicalDevice_; }
-  VkDevice device() const { return device_; }
+  VkDevice device() const { return device_.get(); }
   VkQueue queue() const { return queue_; }
   std::uint32_t queueFamily() const { return queueFamily_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
@@ -59,17 +63,19 @@ class Context {
   void pickPhysicalDevice(const std::string& selection);
 
   ContextOptions options_;
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  // Before the owners below: the debug callback counts what arrives while they are destroyed.
+  std::atomic<std::uint64_t> validationMessages_{0};
+  // Declared in creation order: destroyed device first, instance last.
+  Instance instance_;
+  DebugMessenger messenger_;
   VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};
-  VkDevice device_ = VK_NULL_HANDLE;
+  Device device_;
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queueFamily_ = 0;
   bool geometryShader_ = false;
   bool samplerAnisotropy_ = false;
-  std::atomic<std::uint64_t> validationMessages_{0};
 };
 
 }  // namespace facet::vk
