@@ -27,6 +27,8 @@ gtest_discover_tests(facet_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 # The command-line tool: exit codes and messages for bad input.
 add_subdirectory(cli)
 add_subdirectory(window)
+# Device faults injected by a layer of our own (docs/TESTING.md, "Device faults").
+add_subdirectory(fault)
 add_subdirectory(fuzz)
 
 # The batch renderer: job files, kill and resume, shards, bad input.

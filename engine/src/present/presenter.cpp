@@ -316,7 +316,7 @@ struct Presenter::Impl {
         if (!recreate()) return PresentStatus::NoSurface;
         continue;
       }
-      FACET_VK_CHECK(result);
+      FACET_VK_CHECK_RESULT("vkAcquireNextImageKHR", result);
     }
 
     const VkDeviceSize captureBytes = VkDeviceSize{extent.width} * extent.height * 4;
@@ -368,7 +368,7 @@ struct Presenter::Impl {
     if (presented == VK_SUBOPTIMAL_KHR || presented == VK_ERROR_OUT_OF_DATE_KHR)
       stale = true;
     else
-      FACET_VK_CHECK(presented);
+      FACET_VK_CHECK_RESULT("vkQueuePresentKHR", presented);
     ++presentedFrames;
 
     if (capture != nullptr) {

@@ -119,7 +119,7 @@ VkDescriptorSet SurfaceCache::allocate(VkDescriptorPool& poolUsed) {
       return set;
     }
     if (result != VK_ERROR_OUT_OF_POOL_MEMORY && result != VK_ERROR_FRAGMENTED_POOL)
-      FACET_VK_CHECK(result);
+      FACET_VK_CHECK_RESULT("vkAllocateDescriptorSets", result);
   }
   throw VulkanError("vkAllocateDescriptorSets failed on a fresh pool");
 }
@@ -263,7 +263,7 @@ void SurfaceCache::uploadAll(
   FACET_VK_CHECK(vkQueueSubmit(context_.queue(), 1, &submit, fence));
   const VkResult waited = vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
   FACET_VK_CHECK(vkResetFences(device, 1, &fence));
-  FACET_VK_CHECK(waited);
+  FACET_VK_CHECK_RESULT("vkWaitForFences", waited);
   for (auto& [key, gpu] : made) textures_.insert_or_assign(key, std::move(gpu));
   uploads.textures += static_cast<int>(made.size());
   uploads.ms +=
