@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "command_line.hpp"
+#include "exit_codes.hpp"
 #include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
@@ -29,9 +30,8 @@ using facet::cli::parseInteger;
 using facet::cli::parseNumber;
 using facet::cli::parseSize;
 
-constexpr int kExitOk = 0;
-constexpr int kExitRenderError = 1;  // Vulkan or device failure
-constexpr int kExitBadInput = 2;     // bad flag, scene file or value
+using facet::cli::kExitFailure;
+using facet::cli::kExitOk;
 
 constexpr const char* kUsage = R"(usage: facet [SCENE.json | MODEL.gltf | MODEL.glb] [options]
 
@@ -67,7 +67,8 @@ glTF (docs/GLTF.md; the options also apply to glTF models placed by a scene file
       --allow-root DIR     external buffers may also be read from DIR (repeatable)
   -h, --help             this text
 
-exit status: 0 written, 1 Vulkan/device failure, 2 bad input (the message names file, field, value)
+exit status: 0 written, 1 Vulkan/device failure (nothing written), 2 bad input (the message names
+file, field, value), 5 out of memory; the same in every Facet tool (README.md, "Exit status")
 )";
 
 struct Options {
@@ -311,7 +312,7 @@ int run(int argc, char** argv) {
   if (validationMessages->load() > 0) {
     std::fprintf(stderr, "facet: %llu validation message(s); not writing %s\n",
                  validationMessages->load(), output.string().c_str());
-    return kExitRenderError;
+    return kExitFailure;
   }
   facet::writeImage(output, image);
   if (!options.quiet) {
@@ -328,19 +329,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (const auto done = facet::cli::handleVersion(argc, argv, "facet")) return *done;
-  try {
-    return run(argc, argv);
-  } catch (const facet::InputError& e) {
-    std::fprintf(stderr, "facet: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const facet::DeviceError& e) {
-    std::fprintf(stderr, "facet: device error: %s\n", e.what());
-    return kExitRenderError;
-  } catch (const facet::VulkanError& e) {
-    std::fprintf(stderr, "facet: Vulkan error: %s\n", e.what());
-    return kExitRenderError;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "facet: error: %s\n", e.what());
-    return kExitRenderError;
-  }
+  return facet::cli::runMain("facet", [&] { return run(argc, argv); });
 }

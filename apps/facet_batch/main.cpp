@@ -18,6 +18,7 @@
 #include "batch/run.hpp"
 #include "batch/shard.hpp"
 #include "command_line.hpp"
+#include "exit_codes.hpp"
 #include "facet/errors.hpp"
 #include "facet/image.hpp"
 
@@ -27,10 +28,8 @@ using facet::cli::badFlag;
 using facet::cli::parseInteger;
 using facet::cli::parseNumber;
 
-constexpr int kExitOk = 0;
-constexpr int kExitDevice = 1;      // Vulkan or device failure; the run stopped
-constexpr int kExitBadInput = 2;    // bad flag, job file, scene, size or output folder
-constexpr int kExitJobsFailed = 3;  // some jobs failed (each reported); the others are done
+using facet::cli::kExitOk;
+using facet::cli::kExitPartialFailure;  // some jobs failed (each reported); the others are done
 
 constexpr const char* kUsage = R"(usage: facet_batch JOBS.json|JOBS.jsonl [options]
 
@@ -67,10 +66,11 @@ options:
                            folder, on the writer threads)
   -h, --help               this text
 
-exit status: 0 every job rendered or already complete; 1 Vulkan/device failure; 2 bad input
-(flag, job file, scene, size, output folder: nothing rendered); 3 some jobs failed (each
-reported, the others done); 128+N stopped by signal N (SIGINT, SIGTERM) after writing what
-was in flight
+exit status: 0 every job rendered or already complete; 1 Vulkan/device failure (the run stopped,
+the images finished before it are whole); 2 bad input (flag, job file, scene, size, output
+folder: nothing rendered); 3 some jobs failed (each reported, the others done); 5 out of memory;
+128+N stopped by signal N (SIGINT, SIGTERM) after writing what was in flight. The same in every
+Facet tool (README.md, "Exit status")
 )";
 
 struct Options {
@@ -284,7 +284,7 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
     if (runOptions.verbose) std::fprintf(stderr, "facet_batch: device %s\n", r.device.c_str());
   }
   if (r.interruptedBy) return 128 + r.interruptedBy;
-  return r.failed > 0 ? kExitJobsFailed : kExitOk;
+  return r.failed > 0 ? kExitPartialFailure : kExitOk;
 }
 
 }  // namespace
@@ -292,19 +292,5 @@ int run(int argc, char** argv, std::chrono::steady_clock::time_point start) {
 int main(int argc, char** argv) {
   if (const auto done = facet::cli::handleVersion(argc, argv, "facet_batch")) return *done;
   const auto start = std::chrono::steady_clock::now();
-  try {
-    return run(argc, argv, start);
-  } catch (const facet::InputError& e) {
-    std::fprintf(stderr, "facet_batch: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const facet::DeviceError& e) {
-    std::fprintf(stderr, "facet_batch: device error: %s\n", e.what());
-    return kExitDevice;
-  } catch (const facet::VulkanError& e) {
-    std::fprintf(stderr, "facet_batch: Vulkan error: %s\n", e.what());
-    return kExitDevice;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "facet_batch: error: %s\n", e.what());
-    return kExitDevice;
-  }
+  return facet::cli::runMain("facet_batch", [&] { return run(argc, argv, start); });
 }

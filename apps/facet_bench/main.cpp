@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "command_line.hpp"
+#include "exit_codes.hpp"
 #include "facet/errors.hpp"
 #include "facet/renderer.hpp"
 #include "facet/scene.hpp"
@@ -115,8 +116,10 @@ int run(int argc, char** argv) {
       std::puts(
           "usage: facet_bench [--sizes 512,1024] [--methods flat,gouraud,phong] [--seg 64]"
           " [--frames 30] [--repeats 5] [--flat auto|pull|geometry] [--cull-hidden on|off]"
-          " [--allocator keep|default] [--device SEL]");
-      return 0;
+          " [--allocator keep|default] [--device SEL]\n"
+          "exit status: 0 done, 1 Vulkan/device failure, 2 bad input, 5 out of memory; the same "
+          "in every Facet tool (README.md, \"Exit status\")");
+      return facet::cli::kExitOk;
     } else {
       throw facet::InputError("<command line>", arg, arg, "unknown option");
     }
@@ -180,13 +183,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (const auto done = facet::cli::handleVersion(argc, argv, "facet_bench")) return *done;
-  try {
-    return run(argc, argv);
-  } catch (const facet::InputError& e) {
-    std::fprintf(stderr, "facet_bench: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "facet_bench: error: %s\n", e.what());
-    return 1;
-  }
+  return facet::cli::runMain("facet_bench", [&] { return run(argc, argv); });
 }

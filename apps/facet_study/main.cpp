@@ -32,6 +32,7 @@
 #include "auto/auto_model.hpp"
 #include "auto/tessellation_ladder.hpp"
 #include "command_line.hpp"
+#include "exit_codes.hpp"
 #include "facet/auto_method.hpp"
 #include "facet/errors.hpp"
 #include "facet/image.hpp"
@@ -638,8 +639,10 @@ int run(int argc, char** argv) {
       std::puts(
           "usage: facet_study --out DIR [--model-source FILE.inc] [--peer FILE.jsonl] [--quick]"
           " [--frames N] [--heldout-seed N]\n"
-          "       facet_study --out DIR --outline-cases SCENE.json [--outline-size N]");
-      return 0;
+          "       facet_study --out DIR --outline-cases SCENE.json [--outline-size N]\n"
+          "exit status: 0 done, 1 Vulkan/device failure, 2 bad input, 5 out of memory; the same "
+          "in every Facet tool (README.md, \"Exit status\")");
+      return facet::cli::kExitOk;
     } else {
       facet::cli::badFlag(arg, arg, "unknown option");
     }
@@ -1102,13 +1105,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (const auto done = facet::cli::handleVersion(argc, argv, "facet_study")) return *done;
-  try {
-    return run(argc, argv);
-  } catch (const facet::InputError& e) {
-    std::fprintf(stderr, "facet_study: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "facet_study: error: %s\n", e.what());
-    return 1;
-  }
+  return facet::cli::runMain("facet_study", [&] { return run(argc, argv); });
 }

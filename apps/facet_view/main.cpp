@@ -15,6 +15,7 @@
 #include "bindings.hpp"
 #include "command_line.hpp"
 #include "controls.hpp"
+#include "exit_codes.hpp"
 #include "facet/errors.hpp"
 #include "facet/gltf.hpp"
 #include "facet/presenter.hpp"
@@ -32,10 +33,9 @@ using facet::cli::badFlag;
 using facet::cli::parseInteger;
 using facet::cli::parseSize;
 
-constexpr int kExitOk = 0;
-constexpr int kExitDevice = 1;  // no Vulkan, no usable device, a failed call, a validation message
-constexpr int kExitBadInput = 2;   // bad flag, scene file or script
-constexpr int kExitNoDisplay = 3;  // no display, or the window system refused a window
+using facet::cli::kExitFailure;  // no Vulkan, no usable device, a failed call, a validation message
+using facet::cli::kExitOk;
+using facet::cli::WindowSystemError;  // no display, no window: kExitNoDisplay
 
 constexpr const char* kUsage = R"(usage: facet_view [SCENE.json | MODEL.gltf | MODEL.glb] [options]
 
@@ -57,7 +57,8 @@ options:
   -h, --help             this text
 
 exit status: 0 closed normally, 1 Vulkan/device failure or a validation message, 2 bad input
-(flag, scene, script: the message names file, field, value), 3 no display or no window
+(flag, scene, script: the message names file, field, value), 4 no display or no window, 5 out of
+memory; the same in every Facet tool (README.md, "Exit status")
 
 The title bar shows: method | what the mouse moves | selected light and its attachment |
 selected object | median ms per frame over the last second, frames per second | triangles |
@@ -82,12 +83,6 @@ struct Options {
   bool validation = false;
   bool vsync = false;
   bool quiet = false;
-};
-
-// The window system failed us (no display, no window): exit 3.
-class WindowSystemError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 Options parse(int argc, char** argv) {
@@ -576,7 +571,7 @@ int run(int argc, char** argv) {
   if (renderer.validationMessageCount() > 0) {
     std::fprintf(stderr, "facet_view: %llu validation message(s)\n",
                  static_cast<unsigned long long>(renderer.validationMessageCount()));
-    return kExitDevice;
+    return kExitFailure;
   }
   return kExitOk;
 }
@@ -585,22 +580,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (const auto done = facet::cli::handleVersion(argc, argv, "facet_view")) return *done;
-  try {
-    return run(argc, argv);
-  } catch (const facet::InputError& e) {
-    std::fprintf(stderr, "facet_view: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const WindowSystemError& e) {
-    std::fprintf(stderr, "facet_view: window error: %s\n", e.what());
-    return kExitNoDisplay;
-  } catch (const facet::DeviceError& e) {
-    std::fprintf(stderr, "facet_view: device error: %s\n", e.what());
-    return kExitDevice;
-  } catch (const facet::VulkanError& e) {
-    std::fprintf(stderr, "facet_view: Vulkan error: %s\n", e.what());
-    return kExitDevice;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "facet_view: error: %s\n", e.what());
-    return kExitDevice;
-  }
+  return facet::cli::runMain("facet_view", [&] { return run(argc, argv); });
 }

@@ -40,7 +40,7 @@ endfunction()
 
 facet_view_test(Help 0 "usage: facet_view" ${view} --help)
 facet_view_test(HelpListsTheControls 0 "left drag +orbit the camera" ${view} --help)
-facet_view_test(NoDisplayIsExitThree 3 "cannot open the display"
+facet_view_test(NoDisplayIsExitFour 4 "cannot open the display"
                 env -u DISPLAY -u WAYLAND_DISPLAY ${view})
 facet_view_test(MissingSceneNamesIt 2 "no-such-scene\\.json" ${view} no-such-scene.json)
 facet_view_test(UnknownOption 2 "--frobnicate" ${view} --frobnicate)
