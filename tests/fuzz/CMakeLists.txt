@@ -5,7 +5,8 @@
 if(FACET_FUZZ)
   set(engine ${PROJECT_SOURCE_DIR}/engine)
   file(GLOB loader_sources CONFIGURE_DEPENDS
-    ${engine}/src/scene/*.cpp ${engine}/src/geometry/*.cpp ${engine}/src/gltf/*.cpp)
+    ${engine}/src/io/*.cpp ${engine}/src/scene/*.cpp ${engine}/src/scene_rules/*.cpp
+    ${engine}/src/geometry/*.cpp ${engine}/src/gltf/*.cpp)
   # glTF textures are decoded through the image module (image_io.cpp, which also holds the
   # engine's PNG writer and reader), as in the engine.
   list(APPEND loader_sources ${engine}/src/errors.cpp ${engine}/src/limits.cpp

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "geometry/number_text.hpp"
-#include "scene/scene_checks.hpp"
+#include "scene_rules/scene_checks.hpp"
 
 namespace facet::gltf {
 

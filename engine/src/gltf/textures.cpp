@@ -10,8 +10,8 @@
 
 #include "facet/errors.hpp"
 #include "facet/image.hpp"
+#include "geometry/number_text.hpp"
 #include "gltf/uri_rules.hpp"
-#include "scene/scene_checks.hpp"
 
 namespace facet::gltf {
 
@@ -85,7 +85,7 @@ std::optional<TextureUse> TextureTable::use(int index, int texCoord,
       for (int c = 0; c < 2; ++c) {
         const double x = v.Get(c).GetNumberAsDouble();
         if (!std::isfinite(x) || std::abs(x) > 1e30)
-          fail(at(ext, key), detail::numberText(x), "must be finite (at most 1e30)");
+          fail(at(ext, key), geometry::numberText(x), "must be finite (at most 1e30)");
         out[c] = static_cast<float>(x);
       }
     };
@@ -95,14 +95,14 @@ std::optional<TextureUse> TextureTable::use(int index, int texCoord,
       const tg::Value& v = t.Get("rotation");
       const double r = v.IsNumber() ? v.GetNumberAsDouble() : std::nan("");
       if (!std::isfinite(r) || std::abs(r) > 1e6)
-        fail(at(ext, "rotation"), v.IsNumber() ? detail::numberText(r) : "(not a number)",
+        fail(at(ext, "rotation"), v.IsNumber() ? geometry::numberText(r) : "(not a number)",
              "must be a finite angle in radians (at most 1e6)");
       use.transform.rotation = static_cast<float>(r);
     }
     if (t.Has("texCoord")) {
       const tg::Value& v = t.Get("texCoord");
       if (!v.IsInt() || v.GetNumberAsInt() < 0)
-        fail(at(ext, "texCoord"), v.IsNumber() ? detail::numberText(v.GetNumberAsDouble()) : "?",
+        fail(at(ext, "texCoord"), v.IsNumber() ? geometry::numberText(v.GetNumberAsDouble()) : "?",
              "must be an integer >= 0");
       use.texCoord = v.GetNumberAsInt();
       setField = at(ext, "texCoord");

@@ -13,7 +13,7 @@
 #include "facet/scene.hpp"
 #include "geometry/number_text.hpp"
 #include "geometry/shape_limits.hpp"
-#include "scene/scene_checks.hpp"
+#include "scene_rules/scene_checks.hpp"
 
 namespace facet::detail {
 namespace {
