@@ -3,7 +3,9 @@
 # facet.vert, facet.frag and flat.geom are one shader set; each is compiled once per interface
 # (the varyings a method passes on: lavapipe stores and sets up every declared varying, used or
 # not), named <stage>_<method>[_<option>]. engine/src/pipeline_library.cpp picks the module by
-# the pipeline key; the method itself is still chosen by the specialization constants.
+# the pipeline key; the method itself is still chosen by the specialization constants, whose IDs
+# spec_constants.h defines for the shaders (glslang resolves #include beside the including file)
+# and for engine/src/pipeline_key.hpp alike.
 # facet_shaders/variants.h lists them all (one {name, code, size} entry per module).
 set(FACET_PACKED_SLOT_SIZES 4 8 16 30)  # Phong's flat-input arrays (MAX_PACKED_SLOTS = 30)
 # Textured surfaces (surface.glsl) pass 10 more locations (packed data from 12), so their arrays stop at 16 (the
@@ -65,7 +67,7 @@ foreach(variant IN LISTS FACET_SHADER_VARIANTS)
     COMMAND "${GLSLANG_VALIDATOR}" -V --target-env vulkan1.2 -S ${stage} ${define_flags}
             --vn "facet_${name}_spv" -o "${header}" "${CMAKE_CURRENT_SOURCE_DIR}/${source}"
     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" "${CMAKE_CURRENT_SOURCE_DIR}/lighting.glsl"
-            "${CMAKE_CURRENT_SOURCE_DIR}/surface.glsl"
+            "${CMAKE_CURRENT_SOURCE_DIR}/surface.glsl" "${CMAKE_CURRENT_SOURCE_DIR}/spec_constants.h"
     COMMENT "glslang + spirv-val: ${name}"
     VERBATIM)
   list(APPEND FACET_SHADER_HEADERS "${header}")
@@ -92,4 +94,7 @@ ${variant_entries}};
 add_custom_target(facet_shader_binaries DEPENDS ${FACET_SHADER_HEADERS})
 add_library(facet_shaders INTERFACE)
 add_dependencies(facet_shaders facet_shader_binaries)
-target_include_directories(facet_shaders INTERFACE "${CMAKE_CURRENT_BINARY_DIR}")
+# The generated headers, and spec_constants.h (the specialization constant IDs, which the shaders
+# include relative to themselves and engine/src/pipeline_key.hpp by this path).
+target_include_directories(facet_shaders INTERFACE "${CMAKE_CURRENT_BINARY_DIR}"
+                                                   "${CMAKE_CURRENT_SOURCE_DIR}")

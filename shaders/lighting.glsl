@@ -23,30 +23,32 @@ const uint LIGHT_DIRECTIONAL = 0u;
 const uint LIGHT_POINT = 1u;
 const uint LIGHT_SPOT = 2u;
 
-// The variant switches. One pipeline per combination a scene uses (engine/src/pipeline_key.hpp).
-layout(constant_id = 0) const uint METHOD = METHOD_PHONG;
-layout(constant_id = 1) const uint LIGHT_COUNT = 1u;
+// The variant switches. One pipeline per combination a scene uses (engine/src/pipeline_key.hpp);
+// their IDs are defined once, in spec_constants.h.
+#include "spec_constants.h"
+layout(constant_id = FACET_SC_METHOD) const uint METHOD = METHOD_PHONG;
+layout(constant_id = FACET_SC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
 // Two bits per light (light i at bits 2i..2i+1): its kind, so that the loop over a scene's
 // lights is unrolled with only the code each light needs.
-layout(constant_id = 2) const uint LIGHT_KINDS = 1u;
-layout(constant_id = 3) const bool TWO_SIDED = false;
+layout(constant_id = FACET_SC_LIGHT_KINDS) const uint LIGHT_KINDS = 1u;
+layout(constant_id = FACET_SC_TWO_SIDED) const bool TWO_SIDED = false;
 // False when no material drawn by this pipeline has a specular term: the specular path is gone.
-layout(constant_id = 4) const bool SPECULAR = true;
+layout(constant_id = FACET_SC_SPECULAR) const bool SPECULAR = true;
 // Flat only: the triangle is assembled by the geometry stage (flat.geom) instead of being pulled
 // by the vertex shader: the faster way on lavapipe (docs/BENCHMARKS.md).
-layout(constant_id = 5) const bool FLAT_IN_GEOMETRY_STAGE = false;
+layout(constant_id = FACET_SC_FLAT_IN_GEOMETRY_STAGE) const bool FLAT_IN_GEOMETRY_STAGE = false;
 // One bit per light: set when its attenuation is not (1, 0, 0), so that a plain light skips the
 // distance and the division.
-layout(constant_id = 6) const uint LIGHT_ATTENUATED = 0u;
+layout(constant_id = FACET_SC_LIGHT_ATTENUATED) const uint LIGHT_ATTENUATED = 0u;
 // One bit per light: set when it falls off as glTF's KHR_lights_punctual says (range window,
 // smooth cone between inner and outer angle) instead of the lecture's cutoff and exponent.
-layout(constant_id = 7) const uint LIGHT_GLTF_FALLOFF = 0u;
+layout(constant_id = FACET_SC_LIGHT_GLTF_FALLOFF) const uint LIGHT_GLTF_FALLOFF = 0u;
 // Gouraud only: clamp each vertex colour before interpolation (GouraudClamp::Vertex, the old
 // fixed-function rule) instead of interpolating the unclamped colour (the lecture's way).
-layout(constant_id = 8) const bool GOURAUD_CLAMP_VERTEX = false;
+layout(constant_id = FACET_SC_GOURAUD_CLAMP_VERTEX) const bool GOURAUD_CLAMP_VERTEX = false;
 // Textured surfaces (surface.glsl, modules built with FACET_SURFACE): which of the material's
 // textures are sampled, and its alpha mode. 0 for every lecture material.
-layout(constant_id = 9) const uint SURFACE_FEATURES = 0u;
+layout(constant_id = FACET_SC_SURFACE_FEATURES) const uint SURFACE_FEATURES = 0u;
 
 const uint MAX_LIGHTS = 16u;
 // The packed per-object array the CPU fills for the Phong fragment stage (gpu_layout.hpp).

@@ -22,6 +22,18 @@ vk::ShaderModule makeModule(VkDevice device, const std::uint32_t* code, std::siz
   return vk::ShaderModule(device, module);
 }
 
+VkCullModeFlags vulkanCull(CullMode mode) {
+  switch (mode) {
+    case CullMode::None:
+      return VK_CULL_MODE_NONE;
+    case CullMode::Back:
+      return VK_CULL_MODE_BACK_BIT;
+    case CullMode::Front:
+      return VK_CULL_MODE_FRONT_BIT;
+  }
+  return VK_CULL_MODE_NONE;
+}
+
 vk::DescriptorSetLayout makeSetLayout(VkDevice device,
                                       const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
   VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
@@ -88,61 +100,44 @@ VkShaderModule PipelineLibrary::module(const std::string& name) {
 }
 
 vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
-  // Specialization constants 0..9, in the order of shaders/lighting.glsl.
-  const std::array<std::uint32_t, 10> constants = {key.method,
-                                                   key.lightCount,
-                                                   key.lightKinds,
-                                                   key.twoSided,
-                                                   key.specular,
-                                                   key.flatInGeometryStage,
-                                                   key.lightAttenuated,
-                                                   key.lightGltfFalloff,
-                                                   key.gouraudClampVertex,
-                                                   key.surface & ~gpu::kSurfaceDraw};
-  std::array<VkSpecializationMapEntry, 10> entries{};
-  for (std::uint32_t i = 0; i < entries.size(); ++i)
-    entries[i] = {i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)};
-  VkSpecializationInfo specialization{};
-  specialization.mapEntryCount = static_cast<std::uint32_t>(entries.size());
-  specialization.pMapEntries = entries.data();
-  specialization.dataSize = sizeof(constants);
-  specialization.pData = constants.data();
+  const SpecializationData constants = key.specialization();
+  const VkSpecializationInfo specialization = constants.info();
 
   // The modules of this key's interface (shaders/CMakeLists.txt names them).
-  const std::string sided = key.twoSided ? "1" : "0";
-  const bool surface = key.surface != 0;
-  const bool pull = key.method == 0 && !key.flatInGeometryStage;
+  const std::string sided = key.twoSided() ? "1" : "0";
+  const bool surface = key.surfaceDraw();
+  const bool pull = key.method == ShadingMethod::Flat && !key.inGeometryStage();
   std::string vertexName;
   std::string fragmentName;
   std::string geometryName = "geom_flat_" + sided;
   if (surface) {
     // The surface modules (flat always through flat.geom: the renderer sees to it).
     switch (key.method) {
-      case 0:
+      case ShadingMethod::Flat:
         vertexName = "vert_flat_surface";
         fragmentName = "frag_flat_surface_" + sided;
         geometryName = "geom_flat_surface_" + sided;
         break;
-      case 1:
+      case ShadingMethod::Gouraud:
         vertexName = "vert_gouraud_surface_" + sided;
         fragmentName = "frag_gouraud_surface_" + sided;
         break;
-      default:
+      case ShadingMethod::Phong:
         vertexName = "vert_phong_surface_" + std::to_string(key.packedSlots);
         fragmentName = "frag_phong_surface_" + std::to_string(key.packedSlots);
         break;
     }
   } else {
     switch (key.method) {
-      case 0:
+      case ShadingMethod::Flat:
         vertexName = pull ? "vert_flat_pull_" + sided : "vert_flat";
         fragmentName = "frag_flat_" + sided;
         break;
-      case 1:
+      case ShadingMethod::Gouraud:
         vertexName = "vert_gouraud_" + sided;
         fragmentName = "frag_gouraud_" + sided;
         break;
-      default:
+      case ShadingMethod::Phong:
         vertexName = "vert_phong_" + std::to_string(key.packedSlots);
         fragmentName = "frag_phong_" + std::to_string(key.packedSlots);
         break;
@@ -157,7 +152,7 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = module(fragmentName);
-  if (key.flatInGeometryStage) {
+  if (key.inGeometryStage()) {
     stages[2] = stages[0];
     stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
     stages[2].module = module(geometryName);
@@ -195,7 +190,7 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
   VkPipelineRasterizationStateCreateInfo raster{
       VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = key.cullMode;
+  raster.cullMode = vulkanCull(key.cullMode);
   // The viewport has a negative height (+Y up, as in OpenGL), which keeps the on-screen sense of
   // winding: counter-clockwise on screen is front, as SHADING_MODEL.md says.
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
@@ -208,13 +203,13 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
   VkPipelineDepthStencilStateCreateInfo depth{
       VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = key.blend ? VK_FALSE : VK_TRUE;
+  depth.depthWriteEnable = key.translucent() ? VK_FALSE : VK_TRUE;
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
 
   VkPipelineColorBlendAttachmentState attachment{};
   attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                               VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  if (key.blend) {
+  if (key.translucent()) {
     attachment.blendEnable = VK_TRUE;
     attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
     attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
@@ -234,7 +229,7 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
   dynamic.dynamicStateCount = static_cast<std::uint32_t>(dynamicStates.size());
   dynamic.pDynamicStates = dynamicStates.data();
 
-  const VkFormat colorFormat = static_cast<VkFormat>(key.colorFormat);
+  const VkFormat colorFormat = key.colorFormat;
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachmentFormats = &colorFormat;
@@ -242,7 +237,7 @@ vk::Pipeline PipelineLibrary::build(const PipelineKey& key) {
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   info.pNext = &rendering;
-  info.stageCount = key.flatInGeometryStage ? 3u : 2u;
+  info.stageCount = key.inGeometryStage() ? 3u : 2u;
   info.pStages = stages.data();
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &assembly;

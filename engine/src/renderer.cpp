@@ -52,18 +52,6 @@ std::uint32_t bytesPerPixel(OutputFormat format) {
   return format == OutputFormat::Rgba32F ? 16u : 4u;
 }
 
-VkCullModeFlags vulkanCull(CullMode mode) {
-  switch (mode) {
-    case CullMode::None:
-      return VK_CULL_MODE_NONE;
-    case CullMode::Back:
-      return VK_CULL_MODE_BACK_BIT;
-    case CullMode::Front:
-      return VK_CULL_MODE_FRONT_BIT;
-  }
-  return VK_CULL_MODE_NONE;
-}
-
 gpu::MaterialData toGpu(const Material& m) {
   return {m.ambient, m.diffuse, m.specular, m.emission, glm::vec4(m.shininess, 0.0f, 0.0f, 0.0f)};
 }
@@ -565,42 +553,37 @@ struct Renderer::Impl {
       data.back = toGpu(object.backMaterial.value_or(object.material));
 
       PipelineKey key;
-      key.method = static_cast<std::uint32_t>(scene.methodFor(object, settings.method));
+      key.method = scene.methodFor(object, settings.method);
       key.lightCount = static_cast<std::uint32_t>(scene.lights.size());
       key.lightKinds = lightKinds;
       key.lightAttenuated = lightAttenuated;
       key.lightGltfFalloff = lightGltfFalloff;
-      key.twoSided = object.twoSided ? 1u : 0u;
+      key.sides = object.twoSided ? pipeline::Sides::Two : pipeline::Sides::One;
       key.specular = (object.material.hasSpecular() || (object.twoSided && object.backMaterial &&
                                                         object.backMaterial->hasSpecular()))
-                         ? 1u
-                         : 0u;
-      key.cullMode = vulkanCull(object.cull);
-      key.gouraudClampVertex = key.method == static_cast<std::uint32_t>(ShadingMethod::Gouraud) &&
-                                       scene.gouraudClamp == GouraudClamp::Vertex
-                                   ? 1u
-                                   : 0u;
-      key.blend = object.translucent() ? 1u : 0u;
-      key.colorFormat = static_cast<std::uint32_t>(vulkanFormat(settings.format));
-      key.samples = static_cast<std::uint32_t>(settings.samples);
-      key.flatInGeometryStage = key.method == static_cast<std::uint32_t>(ShadingMethod::Flat) &&
-                                        flatStrategy == FlatStrategy::GeometryStage
-                                    ? 1u
-                                    : 0u;
+                         ? pipeline::Specular::On
+                         : pipeline::Specular::Off;
+      key.cullMode = object.cull;
+      if (key.method == ShadingMethod::Gouraud) key.gouraudClamp = scene.gouraudClamp;
+      key.blend = object.translucent() ? pipeline::Blend::Translucent : pipeline::Blend::Opaque;
+      key.colorFormat = vulkanFormat(settings.format);
+      key.samples = static_cast<pipeline::Samples>(settings.samples);
+      if (key.method == ShadingMethod::Flat && flatStrategy == FlatStrategy::GeometryStage)
+        key.flatAssembly = pipeline::FlatAssembly::GeometryStage;
       const GpuMesh& mesh = upload(object.mesh);
       const std::shared_ptr<const SurfaceMaterial>& surface = object.material.surface;
       VkDescriptorSet surfaceSet = VK_NULL_HANDLE;
       if (surface) {
-        if (key.method == static_cast<std::uint32_t>(ShadingMethod::Flat)) {
+        if (key.method == ShadingMethod::Flat) {
           if (!context.geometryShaderEnabled())
             throw DeviceError("flat shading of a textured surface needs geometry shaders, which " +
                               context.deviceName() + " lacks (or FlatStrategy::VertexPulling)");
-          key.flatInGeometryStage = 1;
+          key.flatAssembly = pipeline::FlatAssembly::GeometryStage;
         }
         key.surface = texture::surfaceFeatures(*surface);
-        key.specular = 1;
+        key.specular = pipeline::Specular::On;
         fillSurfaceData(*surface, data);
-        if (key.method == static_cast<std::uint32_t>(ShadingMethod::Phong)) {
+        if (key.method == ShadingMethod::Phong) {
           data.front = unitMaterial();
           data.back = unitMaterial();
         } else {
@@ -624,13 +607,14 @@ struct Renderer::Impl {
       }
       if (settings.cullHiddenFaces && hiddenFacesCulled(object, mesh, modelView, scene.camera)) {
         // A mirroring matrix turns the outward faces clockwise on screen: cull the other side.
-        key.cullMode = glm::determinant(glm::mat3(modelView)) < 0.0f ? VK_CULL_MODE_FRONT_BIT
-                                                                     : VK_CULL_MODE_BACK_BIT;
+        key.cullMode =
+            glm::determinant(glm::mat3(modelView)) < 0.0f ? CullMode::Front : CullMode::Back;
         ++stats.hiddenFacesCulled;
       }
-      if (key.method == static_cast<std::uint32_t>(ShadingMethod::Phong)) {
-        const gpu::PackingShape shape{key.lightCount,       key.lightKinds,    key.lightAttenuated,
-                                      key.lightGltfFalloff, key.twoSided != 0, key.specular != 0};
+      if (key.method == ShadingMethod::Phong) {
+        const gpu::PackingShape shape{key.lightCount,      key.lightKinds,
+                                      key.lightAttenuated, key.lightGltfFalloff,
+                                      key.twoSided(),      key.specular == pipeline::Specular::On};
         key.packedSlots = gpu::packedInterfaceSize(gpu::packedSlotCount(shape));
         if (surface && key.packedSlots > gpu::kMaxSurfacePackedSlots) key.packedSlots = 0;
         if (key.packedSlots != 0) gpu::packFragmentData(shape, frameData, data);
@@ -639,7 +623,7 @@ struct Renderer::Impl {
       DrawItem item{static_cast<std::uint32_t>(i), &mesh, key, surfaceSet};
       slot.meshesInUse.push_back(object.mesh);
       stats.triangles += item.mesh->indexCount / 3;
-      if (key.blend)
+      if (key.translucent())
         translucent.emplace_back((modelView * glm::vec4(0, 0, 0, 1)).z, item);
       else
         opaque.push_back(item);
@@ -812,8 +796,7 @@ struct Renderer::Impl {
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0,
                               item.surfaceSet != VK_NULL_HANDLE ? 3 : 2, sets.data(), 1,
                               &objectOffset);
-      if (item.key.method == static_cast<std::uint32_t>(ShadingMethod::Flat) &&
-          !item.key.flatInGeometryStage) {
+      if (item.key.method == ShadingMethod::Flat && !item.key.inGeometryStage()) {
         // Flat pulls its whole triangle in the vertex shader: one invocation per corner.
         vkCmdDraw(cmd, item.mesh->indexCount, 1, 0, 0);
       } else {
