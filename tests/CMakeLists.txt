@@ -10,9 +10,7 @@ target_link_libraries(facet_unit_tests PRIVATE facet::engine facet_engine_intern
                                                facet_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(facet_unit_tests PRIVATE
   FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The engine's parts that need no device (engine/src/render, the pipeline key) are tested
-# through their private headers; facet_shaders gives spec_constants.h.
-target_include_directories(facet_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/engine/src")
+# The pipeline key's test includes shaders/spec_constants.h (through facet_shaders).
 target_link_libraries(facet_unit_tests PRIVATE facet_shaders)
 gtest_discover_tests(facet_unit_tests DISCOVERY_TIMEOUT 60)
 
