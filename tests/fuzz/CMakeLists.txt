@@ -1,7 +1,7 @@
 # Two roles. In the fuzz configuration (FACET_FUZZ=ON, clang, driven by scripts/fuzz.sh) it builds
 # the loaders alone -- scene files, glTF, the shapes they build, tinygltf -- with libFuzzer and
-# AddressSanitizer, and the fuzz target. In the normal build it adds the CTest entry that runs
-# scripts/fuzz.sh for a bounded time.
+# AddressSanitizer, and the fuzz targets (the loaders, scene files with models, batch job files).
+# In the normal build it adds the CTest entry that runs scripts/fuzz.sh for a bounded time.
 if(FACET_FUZZ)
   set(engine ${PROJECT_SOURCE_DIR}/engine)
   file(GLOB loader_sources CONFIGURE_DEPENDS
@@ -40,11 +40,40 @@ if(FACET_FUZZ)
   target_link_libraries(facet_loader_fuzzer PRIVATE facet_loaders facet_warnings)
   target_compile_options(facet_loader_fuzzer PRIVATE -fsanitize=fuzzer,address)
   target_link_options(facet_loader_fuzzer PRIVATE -fsanitize=fuzzer,address)
+
+  # Scene files that place glTF models, the files written to a scratch folder.
+  add_executable(facet_scene_models_fuzzer scene_models_fuzzer.cpp)
+  target_link_libraries(facet_scene_models_fuzzer PRIVATE facet_loaders facet_warnings)
+  target_compile_options(facet_scene_models_fuzzer PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(facet_scene_models_fuzzer PRIVATE -fsanitize=fuzzer,address)
+
+  # facet_batch's job file reader (apps/facet_batch/batch: the parser, the expansion, the output
+  # templates) over the same loaders; it needs no device.
+  set(batch ${PROJECT_SOURCE_DIR}/apps/facet_batch)
+  add_executable(facet_job_file_fuzzer job_file_fuzzer.cpp ${batch}/batch/job.cpp
+                                       ${batch}/batch/output_template.cpp)
+  target_include_directories(facet_job_file_fuzzer PRIVATE ${batch} ${engine}/src)
+  target_link_libraries(facet_job_file_fuzzer PRIVATE facet_loaders facet_warnings
+                                                      nlohmann_json::nlohmann_json)
+  target_compile_options(facet_job_file_fuzzer PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(facet_job_file_fuzzer PRIVATE -fsanitize=fuzzer,address)
+
+  # Line coverage of the corpus (FACET_FUZZ_COVERAGE=ON; scripts/fuzz.sh coverage): clang's
+  # source-based coverage on the loaders and the targets.
+  option(FACET_FUZZ_COVERAGE "Instrument the fuzz build for llvm-cov" OFF)
+  if(FACET_FUZZ_COVERAGE)
+    foreach(target facet_loaders facet_loader_fuzzer facet_scene_models_fuzzer
+                   facet_job_file_fuzzer)
+      target_compile_options(${target} PRIVATE -fprofile-instr-generate -fcoverage-mapping)
+      target_link_options(${target} PRIVATE -fprofile-instr-generate)
+    endforeach()
+  endif()
   return()
 endif()
 
-# The CI entry: a fresh clang build of the fuzzer, then 60 seconds of fuzzing from the seed
-# corpus. Only in the plain release build (the fuzzer has its own sanitizers).
+# The CI entry: a fresh clang build of the fuzz targets, then 60 seconds of fuzzing shared
+# among them (20 each), each from its seed corpus. Only in the plain release build (the fuzzers
+# have their own sanitizers).
 find_program(FACET_CLANGXX clang++)
 if(FACET_CLANGXX AND NOT FACET_SANITIZE)
   add_test(NAME fuzz.LoadersFor60Seconds

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
-"""Writes the hand-made part of the fuzz seed corpus (tests/fuzz/corpus/seed-*): small glTF
+"""Writes the hand-made part of the fuzz seed corpora: tests/fuzz/corpus/loader/seed-*, small glTF
 files that reach every part of the loader (embedded buffers, .glb, strips and fans, COLOR_0,
 lights, cameras, hierarchy, materials, textures with images to decode, samplers, texture
-transforms, sparse and quantized accessors, skipped lines). Run from the repository root."""
+transforms, sparse and quantized accessors, skipped lines); tests/fuzz/corpus/scene_models/seed-*,
+scene files with their models (scene_models_fuzzer.cpp's format); and
+tests/fuzz/corpus/job_file/seed-*, facet_batch job files. Run from the repository root."""
 import base64, io, json, struct, pathlib, zlib
 
-out = pathlib.Path("tests/fuzz/corpus")
+out = pathlib.Path("tests/fuzz/corpus/loader")
 
 def buffer(parts):
     data = b"".join(parts)
@@ -209,3 +211,72 @@ glb = struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(text) + 8 + len(blob))
 glb += struct.pack("<II", len(text), 0x4E4F534A) + text + struct.pack("<II", len(blob), 0x004E4942) + blob
 (out / "seed-textured.glb").write_bytes(glb)
 
+
+# ---- Scene files with models: "scene --8<-- m0 --8<-- m1" ------------------------------------------
+
+models_out = pathlib.Path("tests/fuzz/corpus/scene_models")
+models_out.mkdir(parents=True, exist_ok=True)
+cut = b"\n--8<--\n"
+
+def scene(doc):
+    return json.dumps(doc).encode()
+
+# A .glb placed twice, moved, its materials replaced, a light on one of its nodes.
+(models_out / "seed-glb-placed.txt").write_bytes(cut.join([scene({
+    "camera": {"position": [0, 2, 7], "target": [0, 0, 0]},
+    "materials": {"green": {"diffuse": [0.2, 0.6, 0.2], "ambient": [0.2, 0.6, 0.2]}},
+    "objects": [{"shape": "sphere", "radius": 0.5, "translate": [-2, 0, 0]}],
+    "models": [{"name": "a", "file": "m0.glb", "translate": [0.5, 0, -1],
+                "override_materials": {"red": "green"}, "method": "phong"},
+               {"name": "b", "file": "m0.glb", "scale": [2, 2, 2], "scene": "main",
+                "normals": "smooth", "crease_angle": 30, "light_falloff": "gltf", "lights": False,
+                "material": {"diffuse": [1, 1, 1]}}],
+    "lights": [{"type": "point", "position": [0, 1.2, 0], "attach": {"node": "a/lamp"}}]}),
+    glb]))
+# A .gltf whose buffer is the second part (m1.bin), and a textured .gltf.
+external = dict(doc2)
+external["buffers"] = [{"byteLength": 36, "uri": "m1.bin"}]
+(models_out / "seed-gltf-external.txt").write_bytes(cut.join([scene({
+    "models": [{"file": "m0.gltf", "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}],
+    "lights": [{"type": "directional", "direction": [0, -1, -1], "attach": "camera"}]}),
+    json.dumps(external).encode(), positions[:36]]))
+(models_out / "seed-two-models.txt").write_bytes(cut.join([scene({
+    "models": [{"name": "t", "file": "m0.gltf", "rotate": [0, 30, 0]},
+               {"name": "e", "file": "m1.gltf", "override_materials": {"glass": {"diffuse": [0, 0, 1]}}}]}),
+    (pathlib.Path("tests/fuzz/corpus/loader") / "seed-textured.gltf").read_bytes(),
+    (pathlib.Path("tests/fuzz/corpus/loader") / "seed-everything.gltf").read_bytes()]))
+
+# ---- facet_batch job files (job_file_fuzzer.cpp: JSON when the size is even, JSON Lines when odd;
+# its folder holds a.json, b.json, c.json and m.gltf) -------------------------------------------------
+
+jobs_out = pathlib.Path("tests/fuzz/corpus/job_file")
+jobs_out.mkdir(parents=True, exist_ok=True)
+
+def job_file(name, text, lines):
+    data = text.encode()
+    if len(data) % 2 != int(lines):
+        data += b"\n"
+    (jobs_out / name).write_bytes(data)
+
+job_file("seed-sweep.json", json.dumps({
+    "defaults": {"scene": "a.json", "size": [64, 48], "png_level": 3},
+    "jobs": [
+        {"output": "out/{scene}_{method}_{view:03}_{angle}.png", "turntable": {"views": 4, "degrees": 90, "start": 10, "axis": [0, 1, 0]},
+         "sweep": {"method": ["flat", "gouraud", "phong"], "size": [[8, 8], 16]}},
+        {"scene": "@default", "size": 32, "output": "out/{{x}}{index:05}.jpg", "jpeg_quality": 85},
+        {"scene": "b.json", "output": "out/{size}_{format}_{samples}.exr", "format": "float", "samples": 4,
+         "camera": {"fov_y": 30, "position": [0, 1, 5]},
+         "lights": [{"type": "point", "position": [0, 2, 0], "attach": {"node": "ball"}}]},
+        {"scene": "c.json", "output": "out/{width}x{height}.tif", "format": "srgb8",
+         "sweep": {"png_filter": ["none", "paeth"], "camera": [{"projection": "orthographic", "ortho_height": 3}, {}]}},
+        {"scene": "m.gltf", "output": "out/model_{views}.png", "png_filter": "adaptive"},
+    ]}), False)
+job_file("seed-array.json", "// comments are accepted\n" + json.dumps([
+    {"scene": "b.json", "output": "b/{method}.png", "sweep": {"lights": [[], [{"type": "directional", "direction": [0, 0, -1]}]],
+                                                             "scene": ["a.json", "b.json"]}},
+    {"scene": "a.json", "output": "a/{index}.png", "method": "phong"}]) + "/* end */", False)
+job_file("seed-lines.jsonl", "\n".join([
+    json.dumps({"scene": "a.json", "output": "l/{index}.png", "size": [16, 16]}),
+    "",
+    json.dumps({"scene": "b.json", "output": "l/{scene}_{view}.png", "turntable": {"views": 3}}),
+    json.dumps({"scene": "c.json", "output": "l/c.jpg", "method": "gouraud"})]), True)
