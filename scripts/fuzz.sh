@@ -10,8 +10,9 @@
 #                                                        `all` (default) shares them out evenly
 #   scripts/fuzz.sh SECONDS [BUILD_DIR]                  the same as `all SECONDS BUILD_DIR`
 #   scripts/fuzz.sh merge [BUILD_DIR]                    add to each committed corpus the inputs
-#                                                        under $FUZZ_KEEP/TARGET that reach new
-#                                                        coverage (libFuzzer's -merge=1)
+#                                                        under $FUZZ_KEEP/TARGET that cover new
+#                                                        edges (-merge=1 -use_counters=0: the
+#                                                        smallest input for each edge)
 #   scripts/fuzz.sh coverage [BUILD_DIR]                 line coverage of the loaders on the
 #                                                        committed corpora (llvm-cov report)
 # Default build dir: build/fuzz (coverage: BUILD_DIR-cov). New inputs go to a temporary folder
@@ -68,7 +69,7 @@ if [ "$mode" = merge ]; then
   for target in "${targets[@]}"; do
     [ -d "$FUZZ_KEEP/$target" ] || continue
     before=$(ls "tests/fuzz/corpus/$target" | wc -l)
-    ASAN_OPTIONS=detect_leaks=0 "$(binary "$build" "$target")" -merge=1 "${flags[@]}" \
+    ASAN_OPTIONS=detect_leaks=0 "$(binary "$build" "$target")" -merge=1 -use_counters=0 "${flags[@]}" \
       "tests/fuzz/corpus/$target" "$FUZZ_KEEP/$target" 2>&1 | grep -E "MERGE-OUTER: [0-9]+ new" || true
     echo "fuzz: $target: $before -> $(ls "tests/fuzz/corpus/$target" | wc -l) inputs," \
       "$(du -sk "tests/fuzz/corpus/$target" | cut -f1) KiB"
