@@ -7,7 +7,7 @@
 # spec_constants.h defines for the shaders (glslang resolves #include beside the including file)
 # and for engine/src/pipeline_key.hpp alike.
 # facet_shaders/variants.h lists them all (one {name, code, size} entry per module).
-set(FACET_PACKED_SLOT_SIZES 4 8 16 30)  # Phong's flat-input arrays (MAX_PACKED_SLOTS = 30)
+set(FACET_PACKED_SLOT_SIZES 4 8 16 28)  # Phong's flat-input arrays (MAX_PACKED_SLOTS = 28)
 # Textured surfaces (surface.glsl) pass 10 more locations (packed data from 12), so their arrays stop at 16 (the
 # limit of 32 locations lavapipe and most GPUs give a stage); bigger layouts read the blocks.
 set(FACET_SURFACE_PACKED_SLOT_SIZES 4 8 16)

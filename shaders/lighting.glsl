@@ -52,7 +52,7 @@ layout(constant_id = FACET_SC_SURFACE_FEATURES) const uint SURFACE_FEATURES = 0u
 
 const uint MAX_LIGHTS = 16u;
 // The packed per-object array the CPU fills for the Phong fragment stage (gpu_layout.hpp).
-const uint MAX_PACKED_SLOTS = 30u;
+const uint MAX_PACKED_SLOTS = 28u;
 const float ZERO_LENGTH2 = 1e-12;  // |N|^2 and |L + V|^2 below this are treated as zero
 const float LIGHT_AT_POINT = 1e-6;  // a point light closer than this gives its ambient term only
 const float MIN_DENOMINATOR = 1e-30;

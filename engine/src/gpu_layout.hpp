@@ -38,7 +38,11 @@ struct FrameData {  // std140 uniform block
 static_assert(sizeof(FrameData) == 64 + 16 + 112 * kMaxLights);
 
 // The Phong fragment stage's flat inputs (fragment_packing.hpp); MAX_PACKED_SLOTS in GLSL.
-constexpr std::uint32_t kMaxPackedSlots = 30;
+// 28: with eyePosition and eyeNormal (locations 0, 1) the vertex stage then writes 30 locations,
+// 120 components, and gl_Position and gl_PointSize 5 more: within the 128 output components of
+// maxVertexOutputComponents on lavapipe (and most GPUs). 30 slots exceeded it by 5, which the
+// validation layer reports (VUID-RuntimeSpirv-Location-06272).
+constexpr std::uint32_t kMaxPackedSlots = 28;
 
 struct ObjectData {  // std140 dynamic uniform buffer, one aligned slot per object
   glm::mat4 modelView;

@@ -27,6 +27,11 @@ facet_cli_test(BackgroundNeedsThreeOrFourComponents 2 "--background = 1,0: expec
 facet_cli_test(BackgroundComponentsAreInZeroToOne 2 "each component must be in \\[0, 1\\]" --background 1,0,2)
 facet_cli_test(MultisampledRender 0 "cli-msaa\\.png" --validation -s 64x64 --samples 4
                -o ${CMAKE_CURRENT_BINARY_DIR}/cli-msaa.png ${PROJECT_SOURCE_DIR}/scenes/lecture_sphere.json)
+# Four lights of every kind need the largest packed Phong interface: it must fit the device's
+# vertex output limit (the validation layer would report VUID-RuntimeSpirv-Location-06272).
+facet_cli_test(PhongWithTheLargestPackedInterface 0 "light_attachments\\.png" --validation
+               -s 64x64 -m phong -o ${CMAKE_CURRENT_BINARY_DIR}/light_attachments.png
+               ${PROJECT_SOURCE_DIR}/scenes/light_attachments.json)
 facet_cli_test(BadSamples 2 "--samples = 2: expected 1 or 4" --samples 2)
 
 # glTF models (docs/GLTF.md).

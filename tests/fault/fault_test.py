@@ -63,10 +63,6 @@ def names_the_failure(output, prefix, call, result):
                for line in output.splitlines())
 
 
-# The renderer reports the result of its frame's vkWaitForFences by the variable that holds it
-# ("waited failed with VK_ERROR_DEVICE_LOST at renderer.cpp:..."), not by the call's name: for that
-# wait only the result is checked.
-RENDERER_WAIT = None
 
 
 def leftovers(folder):
@@ -142,8 +138,7 @@ def facet_tests():
         check(facet_case('vkQueueSubmit2', 1, 'VK_ERROR_DEVICE_LOST', sphere), 'frame submit')
         check(facet_case('vkQueueSubmit', 1, 'VK_ERROR_DEVICE_LOST', duck), 'texture upload')
     elif case == 'device_lost_wait':
-        check(facet_case('vkWaitForFences', 1, 'VK_ERROR_DEVICE_LOST', sphere,
-                         named=RENDERER_WAIT), 'frame wait')
+        check(facet_case('vkWaitForFences', 1, 'VK_ERROR_DEVICE_LOST', sphere), 'frame wait')
         check(facet_case('vkWaitForFences', 1, 'VK_ERROR_DEVICE_LOST', duck), 'upload wait')
     else:
         sys.exit(f'unknown case {case}')
@@ -176,7 +171,7 @@ def batch_tests():
         'image_out_of_host_memory': ('vkCreateImage', 'VK_ERROR_OUT_OF_HOST_MEMORY', None),
         'buffer_out_of_device_memory': ('vkCreateBuffer', 'VK_ERROR_OUT_OF_DEVICE_MEMORY', None),
     }[case]
-    named = RENDERER_WAIT if call == 'vkWaitForFences' else call
+    named = call
     if nth is None:
         # The first such call that falls after the first image and before the last.
         for n in range(2, 300, 2):

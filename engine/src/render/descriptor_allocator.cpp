@@ -35,7 +35,7 @@ DescriptorSet DescriptorAllocator::allocate(VkDescriptorSetLayout layout) {
     const VkResult result = vkAllocateDescriptorSets(device_, &info, &set);
     if (result == VK_SUCCESS) return DescriptorSet(device_, info.descriptorPool, set);
     if (result != VK_ERROR_OUT_OF_POOL_MEMORY && result != VK_ERROR_FRAGMENTED_POOL)
-      FACET_VK_CHECK(result);
+      FACET_VK_CHECK_RESULT("vkAllocateDescriptorSets", result);
   }
   throw VulkanError("vkAllocateDescriptorSets failed on a fresh pool");
 }

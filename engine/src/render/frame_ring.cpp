@@ -51,7 +51,7 @@ void waitForFrame(VkDevice device, FrameSlot& slot) {
   const VkResult waited = vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
   FACET_VK_CHECK(vkResetFences(device, 1, &fence));  // before a throw, for the next frame
   FrameRing<FrameSlot>::release(slot);
-  FACET_VK_CHECK(waited);
+  FACET_VK_CHECK_RESULT("vkWaitForFences", waited);
 }
 
 }  // namespace facet::render
