@@ -11,128 +11,16 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "geometry/bezier_eval.hpp"
+#include "auto/estimate_shading.hpp"
+#include "auto/true_surface.hpp"
 #include "geometry/normal_matrix.hpp"
 
 namespace facet::detail {
 
 namespace {
 
-constexpr double kZeroLength2 = 1e-12;  // as ZERO_LENGTH2 in lighting.glsl
-constexpr double kLightAtPoint = 1e-6;
 constexpr float kMaxChordSine = 0.5f;  // the interior's tangent-plane test (docs/STUDY.md)
 constexpr int kInteriorRadius = 2;     // the interior: the 5x5 neighbourhood
-
-enum class Kind { Directional, Point, Spot };
-
-struct EyeLight {
-  Kind kind = Kind::Point;
-  glm::dvec3 position{0.0};  // eye space; a directional light's unit direction
-  glm::dvec3 ambient{0.0}, diffuse{0.0}, specular{0.0};
-  glm::dvec3 attenuation{1.0, 0.0, 0.0};
-  bool attenuated = false;
-  bool gltf = false;
-  glm::dvec3 spotDirection{0.0, 0.0, -1.0};
-  double cosCutoff = -1.0, exponent = 0.0, cosInner = 1.0, range = 0.0;
-};
-
-// x^e with x^0 = 1, a non-positive base giving 0 and the base clamped to 1 (definedPow).
-double definedPow(double x, double e) {
-  if (e == 0.0) return 1.0;
-  return x > 0.0 ? std::pow(std::min(x, 1.0), e) : 0.0;
-}
-
-glm::dvec3 rgb(const glm::vec4& v) {
-  return glm::dvec3(v.r, v.g, v.b);
-}
-
-// The shading equation of SHADING_MODEL.md, as lighting.glsl's shade() evaluates it, in double.
-class Shading {
- public:
-  explicit Shading(const Scene& scene) : globalAmbient_(rgb(scene.globalAmbient)) {
-    for (const Light& light : scene.lights) {
-      const EyeSpaceLight eye = toEyeSpace(scene, light);
-      EyeLight l;
-      l.kind = light.directional() ? Kind::Directional : light.spot() ? Kind::Spot : Kind::Point;
-      l.position =
-          light.directional() ? glm::normalize(glm::dvec3(eye.position)) : glm::dvec3(eye.position);
-      l.ambient = rgb(light.ambient);
-      l.diffuse = rgb(light.diffuse);
-      l.specular = rgb(light.specular);
-      l.attenuation = glm::dvec3(light.attenuation);
-      l.attenuated = light.attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
-      l.gltf = light.falloff == LightFalloff::Gltf;
-      l.spotDirection = eye.spotDirection;
-      l.cosCutoff = light.spotCutoffDegrees == 90.0f
-                        ? 0.0
-                        : std::cos(glm::radians(static_cast<double>(light.spotCutoffDegrees)));
-      l.exponent = light.spotExponent;
-      l.cosInner = std::cos(glm::radians(static_cast<double>(light.spotInnerDegrees)));
-      l.range = light.range;
-      lights_.push_back(l);
-    }
-  }
-
-  // `clampResult` false: lighting.glsl's shadeUnclamped (what Gouraud interpolates by default).
-  glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& rawNormal, const Material& m,
-                   bool clampResult = true) const {
-    glm::dvec3 colour = rgb(m.emission) + rgb(m.ambient) * globalAmbient_;
-    const double n2 = glm::dot(rawNormal, rawNormal);
-    const bool hasNormal = n2 >= kZeroLength2;
-    const glm::dvec3 n = hasNormal ? rawNormal / std::sqrt(n2) : glm::dvec3(0.0);
-    const double p2 = glm::dot(p, p);
-    const glm::dvec3 v = p2 > 0.0 ? -p / std::sqrt(p2) : glm::dvec3(0.0, 0.0, 1.0);
-    const bool specular = m.hasSpecular();
-    for (const EyeLight& light : lights_) {
-      glm::dvec3 l = light.position;
-      double attenuation = 1.0, spot = 1.0;
-      bool atPoint = false;
-      if (light.kind != Kind::Directional) {
-        const glm::dvec3 toLight = light.position - p;
-        const double d = glm::length(toLight);
-        atPoint = d < kLightAtPoint;
-        l = d > 0.0 ? toLight / d : glm::dvec3(0.0);
-        if (light.attenuated) {
-          const glm::dvec3& abc = light.attenuation;
-          attenuation = 1.0 / std::max(abc.x + d * (abc.y + abc.z * d), 1e-30);
-        }
-        if (light.gltf && light.range > 0.0) {
-          const double r = d / light.range;
-          attenuation *= std::clamp(1.0 - (r * r) * (r * r), 0.0, 1.0);
-        }
-        if (light.kind == Kind::Spot) {
-          const double c = glm::dot(-l, light.spotDirection);
-          if (light.gltf) {
-            const double t = std::clamp(
-                (c - light.cosCutoff) / std::max(light.cosInner - light.cosCutoff, 0.001), 0.0,
-                1.0);
-            spot = t * t;
-          } else {
-            spot = c >= light.cosCutoff ? definedPow(c, light.exponent) : 0.0;
-          }
-        }
-      }
-      const glm::dvec3 ambient = rgb(m.ambient) * light.ambient;
-      const double ln = glm::dot(l, n);
-      glm::dvec3 term =
-          ambient + (hasNormal ? std::max(ln, 0.0) : 0.0) * rgb(m.diffuse) * light.diffuse;
-      if (specular) {
-        const glm::dvec3 h = l + v;
-        const double h2 = glm::dot(h, h);
-        if (hasNormal && ln > 0.0 && h2 >= kZeroLength2) {
-          term += definedPow(glm::dot(n, h / std::sqrt(h2)), m.shininess) * rgb(m.specular) *
-                  light.specular;
-        }
-      }
-      colour += atPoint ? ambient : attenuation * spot * term;
-    }
-    return clampResult ? glm::clamp(colour, 0.0, 1.0) : glm::clamp(colour, 0.0, 65504.0);
-  }
-
- private:
-  glm::dvec3 globalAmbient_;
-  std::vector<EyeLight> lights_;
-};
 
 int quantise(double value) {
   return static_cast<int>(std::lround(value * 255.0));
@@ -152,110 +40,6 @@ double percentile(std::vector<double>& values, double q) {
                    values.end());
   return values[index];
 }
-
-// The true surface seen through a pixel: where the ray through the mesh point `p` (object
-// space, unit direction `ray` away from the eye) meets the shape's own surface nearest to p, with
-// the unit normal there. False where the shape has no surface of its own (the mesh is its own
-// truth) or the search fails (the caller then takes the mesh point as the truth).
-struct TrueSurface {
-  const Shape& shape;
-  const Mesh& mesh;
-  bool teapotLayout = false;
-  int side = 0;  // teapot: vertices per patch side (level + 1)
-
-  TrueSurface(const Shape& s, const Mesh& m) : shape(s), mesh(m) {
-    if (shape.kind == ShapeKind::Teapot && shape.level > 0) {
-      side = shape.level + 1;
-      const std::size_t perPatch = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
-      teapotLayout = mesh.positions.size() == utahTeapotPatches().patches.size() * perPatch;
-    }
-  }
-
-  bool at(const glm::dvec3& p, const glm::dvec3& ray, const std::uint32_t* corners,
-          const glm::dvec3& b, glm::dvec3& position, glm::dvec3& normal) const {
-    switch (shape.kind) {
-      case ShapeKind::Sphere: {
-        // |p + s ray|^2 = r^2, the root nearest s = 0.
-        const double r = shape.radius;
-        const double half = glm::dot(p, ray);
-        const double disc = half * half - (glm::dot(p, p) - r * r);
-        if (disc < 0.0) return false;
-        const double root = std::sqrt(disc);
-        const double s1 = -half - root, s2 = -half + root;
-        position = p + (std::abs(s1) < std::abs(s2) ? s1 : s2) * ray;
-        normal = position / r;
-        return true;
-      }
-      case ShapeKind::Torus: {
-        // Newton's method along the ray on the torus's signed distance.
-        const double big = shape.majorRadius, small = shape.minorRadius;
-        double s = 0.0;
-        for (int iteration = 0; iteration < 8; ++iteration) {
-          const glm::dvec3 q = p + s * ray;
-          const double around = std::hypot(q.x, q.z);
-          if (around <= 0.0) return false;
-          const glm::dvec2 tube(around - big, q.y);
-          const double length = glm::length(tube);
-          if (length <= 0.0) return false;
-          const double distance = length - small;
-          const glm::dvec3 gradient =
-              glm::dvec3(q.x / around * tube.x, tube.y, q.z / around * tube.x) / length;
-          normal = gradient;
-          position = q;
-          if (std::abs(distance) < 1e-10 * big) return true;
-          const double slope = glm::dot(gradient, ray);
-          if (std::abs(slope) < 0.05) return false;  // grazing: left to the interior test
-          s -= distance / slope;
-        }
-        return false;
-      }
-      case ShapeKind::Plane:
-        if (std::abs(ray.y) < 1e-9) return false;
-        position = p - (p.y / ray.y) * ray;
-        normal = glm::dvec3(0.0, 1.0, 0.0);
-        return true;
-      case ShapeKind::Teapot: {
-        if (!teapotLayout) return false;
-        const std::size_t perPatch =
-            static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
-        const std::size_t patch = corners[0] / perPatch;
-        double u = 0.0, v = 0.0;
-        for (int k = 0; k < 3; ++k) {
-          const std::size_t inPatch = corners[k] - patch * perPatch;
-          if (corners[k] / perPatch != patch) return false;
-          u += b[k] * static_cast<double>(inPatch / static_cast<std::size_t>(side));
-          v += b[k] * static_cast<double>(inPatch % static_cast<std::size_t>(side));
-        }
-        const double level = static_cast<double>(shape.level);
-        u /= level;
-        v /= level;
-        // Newton's method on patch(u, v) = p + s ray.
-        double s = 0.0;
-        for (int iteration = 0; iteration < 6; ++iteration) {
-          const geometry::BezierSample at =
-              geometry::evaluateBezierPatch(utahTeapotPatches(), patch, u, v, /*zUpToYUp=*/true);
-          const glm::dvec3 residual = at.position - (p + s * ray);
-          const glm::dmat3 jacobian(at.du, at.dv, -ray);
-          if (std::abs(glm::determinant(jacobian)) < 1e-14) break;
-          const glm::dvec3 step = glm::inverse(jacobian) * residual;
-          u = std::clamp(u - step.x, 0.0, 1.0);
-          v = std::clamp(v - step.y, 0.0, 1.0);
-          s -= step.z;
-        }
-        const geometry::BezierSample at =
-            geometry::evaluateBezierPatch(utahTeapotPatches(), patch, u, v, /*zUpToYUp=*/true);
-        if (glm::dot(at.normal, at.normal) <= 0.0) return false;
-        position = at.position;
-        normal = at.normal;
-        return true;
-      }
-      case ShapeKind::Cube:
-      case ShapeKind::Mesh:
-        break;
-    }
-    return false;
-  }
-};
 
 struct Hit {
   float depth = std::numeric_limits<float>::infinity();
@@ -284,7 +68,7 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
   const bool perspective = scene.camera.projection == Camera::Projection::Perspective;
   const Material& front = object.material;
   const Material& back = object.backMaterial.value_or(object.material);
-  const Shading shading(scene);
+  const ShadingEquation shading(scene);
 
   std::vector<glm::dvec3> eyePosition(vertices), eyeNormal(vertices, glm::dvec3(0.0));
   std::vector<glm::dvec4> clip(vertices);
