@@ -48,9 +48,9 @@ set(FACET_PACKAGE_PREFIX /usr)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
-# The independent CPU oracle (tests/oracle) serves the test suite and the study tool.
+# The independent CPU oracle (oracle/) serves the test suite and the study tool.
 if(FACET_BUILD_TESTS OR FACET_BUILD_STUDY)
-  add_subdirectory(tests/oracle)
+  add_subdirectory(oracle)
 endif()
 add_subdirectory(apps)
 if(FACET_BUILD_TESTS)

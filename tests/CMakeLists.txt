@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The oracle (tests/oracle) is added by the top-level CMakeLists.txt.
+# The oracle (oracle/) is added by the top-level CMakeLists.txt.
 
 # Tests that need no Vulkan device: geometry, scene files, the oracle itself.
 file(GLOB FACET_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)

@@ -166,7 +166,7 @@ class SampleModelMatchesTheReference : public GpuTestWithParam<std::string> {};
 // 99.5% instead of 99.9%. Where a minified texture has a sharp edge (VertexColorTest's text and
 // check marks: 37 of 22,171 pixels, at most 5/255), the device's level of detail comes from a
 // 2 x 2 quad's differences and lavapipe's fast log2, the reference's from exact per-pixel
-// derivatives (tests/oracle/README.md), and the two may blend a neighbouring level a little
+// derivatives (oracle/README.md), and the two may blend a neighbouring level a little
 // differently; on smooth textures they agree to the suite's own figure (surface_test.cpp).
 TEST_P(SampleModelMatchesTheReference, AtTheSuitesTolerance) {
   const fs::path path = sampleModel(GetParam());

@@ -4,7 +4,7 @@
 // per-channel difference, in 1/255, both sides rounded to 8 bits).
 //
 // It is the model's main input, not an oracle: the proof that the choice keeps its tolerance is
-// made against the analytic ray cast of tests/oracle, which shares no code with this file.
+// made against the analytic ray cast of oracle, which shares no code with this file.
 #pragma once
 
 #include <array>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The shading equation of SHADING_MODEL.md as lighting.glsl's shade() evaluates it, in double:
 // what the automatic choice's estimate (error_estimate.hpp) shades its sample with, for each
-// method and for the true surface. Not the oracle's: tests/oracle shares no code with this file.
+// method and for the true surface. Not the oracle's: oracle shares no code with this file.
 #pragma once
 
 #include <vector>

@@ -3,7 +3,7 @@
 // features use it: the inverse transpose of ModelView's 3x3, times cbrt |det|. The factor makes
 // it the same for every uniform scale of the scene, so that the zero-normal test in shade() does
 // not depend on the scene's size (a scale of 1e6 would otherwise shrink every normal below it).
-// The CPU reference (tests/oracle transforms.cpp) applies the same rule with its own code.
+// The CPU reference (oracle transforms.cpp) applies the same rule with its own code.
 #pragma once
 
 #include <cmath>

@@ -65,7 +65,10 @@ class BezierSurface {
 };
 
 // The Utah teapot in Facet's object space (Y up), as ShapeKind::Teapot draws it at any level;
-// built once.
+// built once from teapotPatchesFromAsset.
 const BezierSurface& utahTeapotSurface();
+// The teapot's 32 patches as assets/teapot.bpt writes them (Z up), parsed by the oracle itself
+// from the asset's text, embedded at configure time (src/teapot_patches.cpp says why).
+facet::BezierPatchSet teapotPatchesFromAsset();
 
 }  // namespace facet::oracle

@@ -240,7 +240,7 @@ std::vector<SurfaceHit> BezierSurface::intersect(const glm::dvec3& origin,
 }
 
 const BezierSurface& utahTeapotSurface() {
-  static const BezierSurface surface(facet::utahTeapotPatches(), /*zUpToYUp=*/true);
+  static const BezierSurface surface(teapotPatchesFromAsset(), /*zUpToYUp=*/true);
   return surface;
 }
 

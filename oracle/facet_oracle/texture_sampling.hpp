@@ -7,7 +7,7 @@
 //
 // Limits: the GPU filters in float with a few bits of sub-texel precision and takes its
 // derivatives from 2 x 2 quads; the oracle filters exactly and takes the derivatives
-// analytically (tests/oracle/README.md says where the two may part).
+// analytically (oracle/README.md says where the two may part).
 #pragma once
 
 #include <cstdint>
