@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include "../support/gltf_writer.hpp"
@@ -275,6 +276,157 @@ TEST(ValidationRules, AccessorMaxOrMinMismatchIsANoteAndCorrectBoundsAreSilent) 
   d["accessors"][0]["max"] = {1, 1, 0};
   model = load(d);
   for (const std::string& w : model.warnings) EXPECT_EQ(w.find("accessors[0]"), std::string::npos);
+}
+
+// Appends `bytes` as a buffer of its own (a base64 data URI), a buffer view over it and an
+// accessor of `count` elements reading it; returns the accessor's index.
+int addAccessor(Json& d, const std::string& bytes, int componentType, std::size_t count,
+                const std::string& type, bool normalized = false) {
+  d["buffers"].push_back({{"byteLength", bytes.size()},
+                          {"uri", "data:application/octet-stream;base64," + test::base64(bytes)}});
+  d["bufferViews"].push_back({{"buffer", d["buffers"].size() - 1}, {"byteLength", bytes.size()}});
+  Json accessor = {{"bufferView", d["bufferViews"].size() - 1},
+                   {"componentType", componentType},
+                   {"count", count},
+                   {"type", type}};
+  if (normalized) accessor["normalized"] = true;
+  d["accessors"].push_back(accessor);
+  return static_cast<int>(d["accessors"].size() - 1);
+}
+
+// Material 0 on the triangle, with a one-texel PNG as `slot` ("baseColorTexture" under
+// pbrMetallicRoughness, or "normalTexture"), which reads TEXCOORD_0.
+void addTexturedMaterial(Json& d, const std::string& slot) {
+  const std::string png = test::pngBytes(1, 1, 4, 8, {128, 128, 255, 255});
+  d["images"] = {{{"uri", "data:image/png;base64," + test::base64(png)}}};
+  d["textures"] = {{{"source", 0}}};
+  if (slot == "normalTexture")
+    d["materials"] = {{{"normalTexture", {{"index", 0}}}}};
+  else
+    d["materials"] = {{{"pbrMetallicRoughness", {{slot, {{"index", 0}}}}}}};
+  d["meshes"][0]["primitives"][0]["material"] = 0;
+}
+
+// The rows for the other accessors Facet reads: their min and max are compared as POSITION's
+// are, and a disagreement is a note (Facet reads neither); what is drawn comes from the elements.
+TEST(ValidationRules, AccessorBoundsOfNormalAreANote) {
+  Json d = triangle();
+  const int normals = addAccessor(d, floats({0, 0, 1, 0, 0, 1, 0, 0, 1}), 5126, 3, "VEC3");
+  d["accessors"][normals]["min"] = {0, 0, 1};
+  d["accessors"][normals]["max"] = {0, 0, 0.5};
+  d["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = normals;
+  const GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_EQ(model.scene.objects[0].mesh->normals[0], glm::vec3(0, 0, 1));
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: accessors[1].max = [0, 0, 0.5]: elements lie above it (the "
+                         "elements' maximum [0, 0, 1]) (meshes[0].primitives[0].attributes."
+                         "NORMAL): Facet uses the elements, not min and max"))
+      << warningsOf(model);
+}
+
+TEST(ValidationRules, AccessorBoundsOfTangentAreANoteWhereTheTangentsAreRead) {
+  Json d = triangle();
+  addTexturedMaterial(d, "normalTexture");
+  d["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] =
+      addAccessor(d, floats({0, 0, 1, 0, 0, 1, 0, 0, 1}), 5126, 3, "VEC3");
+  d["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] =
+      addAccessor(d, floats({0, 0, 1, 0, 0, 1}), 5126, 3, "VEC2");
+  const int tangents =
+      addAccessor(d, floats({1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1}), 5126, 3, "VEC4");
+  d["accessors"][tangents]["min"] = {0, 0, 0, 1};
+  d["accessors"][tangents]["max"] = {1, 0, 0, 1};
+  d["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] = tangents;
+  const GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_EQ(model.scene.objects[0].mesh->tangents[0], glm::vec4(1, 0, 0, 1));
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: accessors[3].min = [0, 0, 0, 1]: not the elements' minimum "
+                         "[1, 0, 0, 1] (meshes[0].primitives[0].attributes.TANGENT): Facet uses "
+                         "the elements, not min and max"))
+      << warningsOf(model);
+}
+
+TEST(ValidationRules, AccessorBoundsOfTexcoordAreANoteWhereTheCoordinatesAreRead) {
+  Json d = triangle();
+  addTexturedMaterial(d, "baseColorTexture");
+  const int uv = addAccessor(d, floats({0, 0, 1, 0, 0, 1}), 5126, 3, "VEC2");
+  d["accessors"][uv]["min"] = {0.25, 0};
+  d["accessors"][uv]["max"] = {1, 1};
+  d["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = uv;
+  const GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_EQ(model.scene.objects[0].mesh->texcoords0[0], glm::vec2(0, 0));
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: accessors[1].min = [0.25, 0]: elements lie below it (the "
+                         "elements' minimum [0, 0]) (meshes[0].primitives[0].attributes."
+                         "TEXCOORD_0): Facet uses the elements, not min and max"))
+      << warningsOf(model);
+}
+
+TEST(ValidationRules, AccessorBoundsOfColorAreANoteInTheStoredValues) {
+  Json d = triangle();
+  // Normalised unsigned bytes: min and max are in the stored integers (255), not in [0, 1].
+  const std::string bytes = {'\xff', '\0',   '\0', '\xff', '\0',   '\xff',
+                             '\0',   '\xff', '\0', '\0',   '\xff', '\xff'};
+  const int colours = addAccessor(d, bytes, 5121, 3, "VEC4", true);
+  d["accessors"][colours]["min"] = {0, 0, 0, 255};
+  d["accessors"][colours]["max"] = {255, 255, 255, 255};
+  d["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = colours;
+  GltfModel model = load(d);
+  for (const std::string& w : model.warnings) EXPECT_EQ(w.find("accessors[1]"), std::string::npos);
+  d["accessors"][colours]["max"] = {1, 1, 1, 1};
+  model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_EQ(model.scene.objects[0].mesh->colors[0], glm::vec4(1, 0, 0, 1));
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: accessors[1].max = [1, 1, 1, 1]: elements lie above it (the "
+                         "elements' maximum [255, 255, 255, 255]) (meshes[0].primitives[0]."
+                         "attributes.COLOR_0): Facet uses the elements, not min and max"))
+      << warningsOf(model);
+}
+
+TEST(ValidationRules, AccessorBoundsOfIndicesAreANote) {
+  Json d = triangle();
+  const std::string bytes = {'\0', '\0', '\1', '\0', '\2', '\0'};  // 0, 1, 2 as unsigned shorts
+  const int indices = addAccessor(d, bytes, 5123, 3, "SCALAR");
+  d["accessors"][indices]["min"] = {0};
+  d["accessors"][indices]["max"] = {1};
+  d["meshes"][0]["primitives"][0]["indices"] = indices;
+  const GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_EQ(model.scene.objects[0].mesh->triangleCount(), 1u);
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: accessors[1].max = [1]: elements lie above it (the elements' "
+                         "maximum [2]) (meshes[0].primitives[0].indices): Facet uses the "
+                         "elements, not min and max"))
+      << warningsOf(model);
+}
+
+TEST(ValidationRules, AccessorBoundsOfUnreadAttributesAreNotCompared) {
+  Json d = triangle();
+  // JOINTS_0 and WEIGHTS_0 (skinning is not drawn) and a TEXCOORD_0 no texture reads.
+  const std::string joints(12, '\0');
+  const int j = addAccessor(d, joints, 5121, 3, "VEC4");
+  const int w = addAccessor(d, floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}), 5126, 3, "VEC4");
+  const int uv = addAccessor(d, floats({0, 0, 1, 0, 0, 1}), 5126, 3, "VEC2");
+  for (int a : {j, w, uv}) {
+    d["accessors"][a]["min"] = Json::array();
+    d["accessors"][a]["max"] = Json::array();
+    for (int c = 0; c < (a == uv ? 2 : 4); ++c) {
+      d["accessors"][a]["min"].push_back(7);
+      d["accessors"][a]["max"].push_back(7);
+    }
+  }
+  d["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = j;
+  d["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = w;
+  d["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = uv;
+  const GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  for (const std::string& text : model.warnings)
+    EXPECT_TRUE(text.find(".min =") == std::string::npos &&
+                text.find(".max =") == std::string::npos)
+        << text;
 }
 
 TEST(ValidationRules, ValueNotInRangeIsRefusedForWhatFacetReads) {

@@ -9,14 +9,18 @@
 
 namespace facet::gltf {
 
-// POSITION's min and max (which glTF requires) against its elements: ACCESSOR_MIN_MISMATCH,
-// ACCESSOR_MAX_MISMATCH and ACCESSOR_ELEMENT_OUT_OF_MIN/MAX_BOUND. Facet's bounds and
-// framing come from the vertices themselves, so a wrong declaration is a note.
-void AccessorReader::checkDeclaredBounds(int accessorIndex, const std::string& usedAt) {
+// An accessor's min and max (which glTF requires on POSITION and allows on any accessor) against
+// its elements: ACCESSOR_MIN_MISMATCH, ACCESSOR_MAX_MISMATCH and
+// ACCESSOR_ELEMENT_OUT_OF_MIN/MAX_BOUND. Facet reads no min or max: POSITION's bounds and
+// framing come from the vertices themselves, and every other attribute and the indices are
+// drawn as their elements are, so a wrong declaration is a note (docs/GLTF.md, "Validation
+// rules").
+void AccessorReader::checkDeclaredBounds(int accessorIndex, const std::string& usedAt,
+                                         const AccessorRule& rule, const char* consequence) {
   if (!boundsChecked_.insert(accessorIndex).second) return;
   const tg::Accessor& accessor = model_.accessors[static_cast<std::size_t>(accessorIndex)];
   if (accessor.minValues.empty() && accessor.maxValues.empty()) return;
-  AccessorView v = view(accessorIndex, usedAt, kPositionRule);
+  AccessorView v = view(accessorIndex, usedAt, rule);
   v.normalized = false;  // min and max are in the stored values
   const auto n = static_cast<std::size_t>(v.components);
   std::vector<double> low(n, std::numeric_limits<double>::infinity());
@@ -39,7 +43,7 @@ void AccessorReader::checkDeclaredBounds(int accessorIndex, const std::string& u
                            const char* name, bool isMax) {
     if (declared.empty()) return;
     const std::string declaredField = at(field, name) + " = " + list(declared);
-    const std::string after = " (" + usedAt + "): Facet's bounds and framing use the vertices";
+    const std::string after = " (" + usedAt + "): " + consequence;
     if (declared.size() != n) {
       warn(declaredField + ": expected " + std::to_string(n) + " numbers" + after);
       return;

@@ -126,9 +126,11 @@ class AccessorReader : ConvertPart {
   std::vector<std::uint32_t> readIndices(int accessorIndex, const std::string& usedAt,
                                          std::size_t vertexCount);
 
-  // POSITION's declared min and max against its elements (accessor_bounds.cpp); once per
-  // accessor.
-  void checkDeclaredBounds(int accessorIndex, const std::string& usedAt);
+  // The accessor's declared min and max against its elements (accessor_bounds.cpp), once per
+  // accessor, as `rule` reads it; a disagreement is a note ending in `consequence` (what
+  // Facet uses instead).
+  void checkDeclaredBounds(int accessorIndex, const std::string& usedAt, const AccessorRule& rule,
+                           const char* consequence);
 
   // One note for the attributes glTF does not define and one for those of a format their
   // semantic does not allow, where Facet did not read them.
@@ -144,7 +146,7 @@ class AccessorReader : ConvertPart {
   void spendVertices(std::uint64_t count, const std::string& field);
 
   bool quantization_ = false;    // the file uses KHR_mesh_quantization
-  std::set<int> boundsChecked_;  // POSITION accessors whose min and max were compared
+  std::set<int> boundsChecked_;  // accessors whose min and max were compared
   std::uint64_t verticesRead_ = 0;
   std::uint64_t indicesRead_ = 0;
 };

@@ -32,6 +32,10 @@ const char* modeName(int mode) {
 // primitive is refused (a hostile file with every triangle at one point).
 constexpr std::uint64_t kSmoothWork = std::uint64_t{1} << 28;
 
+// How a note on an accessor's wrong min or max ends (accessor_bounds.cpp): Facet reads neither.
+constexpr const char* kVerticesBound = "Facet's bounds and framing use the vertices";
+constexpr const char* kElementsDrawn = "Facet uses the elements, not min and max";
+
 }  // namespace
 
 PrimitiveConverter::PrimitiveConverter(const ConvertContext& context, AccessorReader& accessors,
@@ -84,38 +88,51 @@ std::unique_ptr<ConvertedPrimitive> PrimitiveConverter::convert(int meshIndex, s
   Mesh source;
   source.positions = accessors_.readVectors<3>(position->second, at(prefix, "attributes.POSITION"),
                                                kPositionRule, 0, "positions");
-  accessors_.checkDeclaredBounds(position->second, at(prefix, "attributes.POSITION"));
+  accessors_.checkDeclaredBounds(position->second, at(prefix, "attributes.POSITION"), kPositionRule,
+                                 kVerticesBound);
   const std::size_t vertexCount = source.positions.size();
   const auto attribute = [&](const char* name) {
     const auto it = prim.attributes.find(name);
     return it == prim.attributes.end() ? -1 : it->second;
   };
-  if (const int normal = attribute("NORMAL"); normal >= 0)
+  if (const int normal = attribute("NORMAL"); normal >= 0) {
     source.normals = accessors_.readVectors<3>(normal, at(prefix, "attributes.NORMAL"), kNormalRule,
                                                vertexCount, "normals");
+    accessors_.checkDeclaredBounds(normal, at(prefix, "attributes.NORMAL"), kNormalRule,
+                                   kElementsDrawn);
+  }
 
   const MaterialPlan& plan = materials_.materialPlan(prim.material, prefix);
-  if (const int colour = attribute("COLOR_0"); colour >= 0)
+  if (const int colour = attribute("COLOR_0"); colour >= 0) {
     source.colors = accessors_.readColours(colour, at(prefix, "attributes.COLOR_0"), vertexCount);
+    accessors_.checkDeclaredBounds(colour, at(prefix, "attributes.COLOR_0"), kColourRule,
+                                   kElementsDrawn);
+  }
   // Texture coordinates and tangents only where a texture of the material reads them.
   const std::array<int, 2> texcoord{attribute("TEXCOORD_0"), attribute("TEXCOORD_1")};
   for (int set = 0; set < 2; ++set) {
     if (texcoord[static_cast<std::size_t>(set)] < 0 || !plan.readsSet(set)) continue;
     std::vector<glm::vec2>& out = set == 0 ? source.texcoords0 : source.texcoords1;
-    out = accessors_.readVectors<2>(texcoord[static_cast<std::size_t>(set)],
-                                    at(prefix, "attributes.TEXCOORD_" + std::to_string(set)),
-                                    kTexcoordRule, vertexCount, "texture coordinates");
+    const int accessor = texcoord[static_cast<std::size_t>(set)];
+    const std::string usedAt = at(prefix, "attributes.TEXCOORD_" + std::to_string(set));
+    out = accessors_.readVectors<2>(accessor, usedAt, kTexcoordRule, vertexCount,
+                                    "texture coordinates");
+    accessors_.checkDeclaredBounds(accessor, usedAt, kTexcoordRule, kElementsDrawn);
   }
   // glTF: without normals, given tangents are ignored (flat normals get generated tangents).
   if (const int tangent = attribute("TANGENT");
-      tangent >= 0 && plan.uses[kNormal] && !source.normals.empty())
+      tangent >= 0 && plan.uses[kNormal] && !source.normals.empty()) {
     source.tangents =
         accessors_.readTangents(tangent, at(prefix, "attributes.TANGENT"), vertexCount);
+    accessors_.checkDeclaredBounds(tangent, at(prefix, "attributes.TANGENT"), kTangentRule,
+                                   kElementsDrawn);
+  }
 
   // The vertex indices of the draw order, then the triangle list.
   std::vector<std::uint32_t> order;
   if (prim.indices >= 0) {
     order = accessors_.readIndices(prim.indices, at(prefix, "indices"), vertexCount);
+    accessors_.checkDeclaredBounds(prim.indices, at(prefix, "indices"), kIndexRule, kElementsDrawn);
   } else {
     order.reserve(vertexCount);
     for (std::size_t i = 0; i < vertexCount; ++i) order.push_back(static_cast<std::uint32_t>(i));
