@@ -72,8 +72,25 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
 
   std::vector<glm::dvec3> eyePosition(vertices), eyeNormal(vertices, glm::dvec3(0.0));
   std::vector<glm::dvec4> clip(vertices);
+  // Gouraud's vertex colours; for a glTF surface its two parts D (here) and S (below), combined
+  // per pixel with the vertex colour (ShadingEquation::combineSplit).
   std::vector<glm::dvec3> gouraudFront(vertices), gouraudBack(vertices);
+  std::vector<glm::dvec3> gouraudFrontS(vertices), gouraudBackS(vertices);
   const bool hasNormals = mesh.normals.size() == vertices;
+  const auto splitPoint = [](const Material& m) {
+    return ShadingEquation::surfacePoint(*m.surface, glm::dvec3(m.surface->baseColorFactor));
+  };
+  // The shading at a vertex (Gouraud) or a centroid (Flat): D and S.
+  const auto shadeAtVertex = [&](const glm::dvec3& position, const glm::dvec3& normal,
+                                 const Material& m, bool clampAtVertex, glm::dvec3& d,
+                                 glm::dvec3& s) {
+    if (m.surface) {
+      shading.shadeSplit(position, normal, splitPoint(m), clampAtVertex, d, s);
+    } else {
+      d = shading.shade(position, normal, m, clampAtVertex);
+      s = glm::dvec3(0.0);
+    }
+  };
   for (std::size_t v = 0; v < vertices; ++v) {
     eyePosition[v] = glm::dvec3(modelView * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0));
     if (hasNormals) eyeNormal[v] = normalMatrix * glm::dvec3(mesh.normals[v]);
@@ -81,10 +98,15 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
     // Unclamped at the vertex unless the scene asks for the fixed-function clamp; the
     // interpolated colour is clamped below, per pixel, as facet.frag does.
     const bool clampAtVertex = scene.gouraudClamp == GouraudClamp::Vertex;
-    gouraudFront[v] = shading.shade(eyePosition[v], eyeNormal[v], front, clampAtVertex);
-    gouraudBack[v] = object.twoSided
-                         ? shading.shade(eyePosition[v], -eyeNormal[v], back, clampAtVertex)
-                         : gouraudFront[v];
+    shadeAtVertex(eyePosition[v], eyeNormal[v], front, clampAtVertex, gouraudFront[v],
+                  gouraudFrontS[v]);
+    if (object.twoSided) {
+      shadeAtVertex(eyePosition[v], -eyeNormal[v], back, clampAtVertex, gouraudBack[v],
+                    gouraudBackS[v]);
+    } else {
+      gouraudBack[v] = gouraudFront[v];
+      gouraudBackS[v] = gouraudFrontS[v];
+    }
   }
 
   // Clip each triangle to the near and far planes (0 <= z <= w, Vulkan's depth range) and keep its
@@ -255,7 +277,12 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
 
   // A regular sample of the covered pixels (every stride-th in row order), kept where it is
   // interior: its 5x5 neighbourhood (inside the image) is covered, and every chord to a neighbour
-  // lies near both tangent planes, as the oracle's interior test asks of the true surface.
+  // lies near both tangent planes, as the oracle's interior test asks of the true surface. A
+  // mesh (or a cube) is its own truth: its creases and bevels are part of what it looks like, so
+  // only the neighbourhood's coverage is asked there, as the measurement against Phong on the
+  // mesh asks it (tests/gpu/auto_mesh_test.cpp).
+  const bool ownTruth =
+      object.shape.kind == ShapeKind::Mesh || object.shape.kind == ShapeKind::Cube;
   const std::size_t stride = (covered.size() + static_cast<std::size_t>(kMaxShadedPixels) - 1) /
                              static_cast<std::size_t>(kMaxShadedPixels);
   std::vector<std::size_t> interior;
@@ -272,6 +299,7 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
           inside = false;
           break;
         }
+        if (ownTruth) continue;
         const std::size_t q = pixel(nx, ny);
         prepare(p);
         prepare(q);
@@ -291,7 +319,27 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
   const glm::dmat4 eyeToObject = glm::inverse(modelView);
   const glm::dvec3 eyeInObject(eyeToObject * glm::dvec4(0.0, 0.0, 0.0, 1.0));
   const glm::dvec3 viewInObject(eyeToObject * glm::dvec4(0.0, 0.0, -1.0, 0.0));
-  std::vector<glm::dvec3> flatColour(triangles);
+  std::vector<glm::dvec3> flatColour(triangles), flatS(triangles);
+  const bool hasColours = mesh.colors.size() == vertices;
+  std::vector<glm::dvec3> vertexColour;
+  if (hasColours) {
+    vertexColour.reserve(vertices);
+    for (const glm::vec4& c : mesh.colors) vertexColour.push_back(glm::dvec3(c));
+  }
+  // Phong at a point: the lecture's equation, or a glTF surface's with s = baseColorFactor *
+  // COLOR_0 (its textures are not read: the estimate sees the factors' shading).
+  const auto phongAt = [&](const glm::dvec3& position, const glm::dvec3& normal, const Material& m,
+                           const glm::dvec3& c) {
+    if (!m.surface) return shading.shade(position, normal, m);
+    return shading.shadeSurface(
+        position, normal,
+        ShadingEquation::surfacePoint(*m.surface, glm::dvec3(m.surface->baseColorFactor) * c));
+  };
+  // Gouraud's and Flat's D and S combined at a pixel of vertex colour c.
+  const auto combine = [](const Material& m, const glm::dvec3& d, const glm::dvec3& s,
+                          const glm::dvec3& c) {
+    return m.surface ? ShadingEquation::combineSplit(*m.surface, d, s, c) : glm::clamp(d, 0.0, 1.0);
+  };
   std::vector<std::uint8_t> flatDone(triangles, 0);
   std::vector<double> errors[3];
   for (auto& e : errors) e.reserve(interior.size());
@@ -304,14 +352,16 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
     const double sign = useBack ? -1.0 : 1.0;
     const glm::dvec3 b = weights(hit);
     const glm::dvec3 p = at(eyePosition, hit);
-    const glm::dvec3 phong = shading.shade(p, sign * at(eyeNormal, hit), material);
-    const glm::dvec3 gouraud = glm::clamp(at(useBack ? gouraudBack : gouraudFront, hit), 0.0, 1.0);
+    const glm::dvec3 c = hasColours ? at(vertexColour, hit) : glm::dvec3(1.0);
+    const glm::dvec3 phong = phongAt(p, sign * at(eyeNormal, hit), material, c);
+    const glm::dvec3 gouraud = combine(material, at(useBack ? gouraudBack : gouraudFront, hit),
+                                       at(useBack ? gouraudBackS : gouraudFrontS, hit), c);
     if (!flatDone[t]) {
       const glm::dvec3 &a = eyePosition[corner[0]], &e1 = eyePosition[corner[1]],
                        &e2 = eyePosition[corner[2]];
       const double scale = glm::length(e1 - a) * glm::length(e2 - a);
       const glm::dvec3 n = scale > 0.0 ? glm::cross(e1 - a, e2 - a) / scale : glm::dvec3(0.0);
-      flatColour[t] = shading.shade((a + e1 + e2) / 3.0, sign * n, material);
+      shadeAtVertex((a + e1 + e2) / 3.0, sign * n, material, false, flatColour[t], flatS[t]);
       flatDone[t] = 1;
     }
     glm::dvec3 truth = phong;
@@ -319,11 +369,11 @@ ErrorEstimate estimateErrors(const Scene& scene, const Object& object, const Mes
     for (int k = 0; k < 3; ++k) objectPoint += b[k] * glm::dvec3(mesh.positions[corner[k]]);
     const glm::dvec3 ray = glm::normalize(perspective ? objectPoint - eyeInObject : viewInObject);
     if (surface.at(objectPoint, ray, corner, b, position, normal)) {
-      truth = shading.shade(glm::dvec3(modelView * glm::dvec4(position, 1.0)),
-                            sign * (normalMatrix * normal), material);
+      truth = phongAt(glm::dvec3(modelView * glm::dvec4(position, 1.0)),
+                      sign * (normalMatrix * normal), material, c);
     }
     errors[static_cast<std::size_t>(ShadingMethod::Flat)].push_back(
-        difference(flatColour[t], truth));
+        difference(combine(material, flatColour[t], flatS[t], c), truth));
     errors[static_cast<std::size_t>(ShadingMethod::Gouraud)].push_back(difference(gouraud, truth));
     errors[static_cast<std::size_t>(ShadingMethod::Phong)].push_back(difference(phong, truth));
   }

@@ -4,7 +4,7 @@
 // per-channel difference, in 1/255, both sides rounded to 8 bits).
 //
 // It is the model's main input, not an oracle: the proof that the choice keeps its tolerance is
-// made against the analytic ray cast of oracle, which shares no code with this file.
+// made against the analytic ray cast of the oracle (oracle/), which shares no code with this file.
 #pragma once
 
 #include <array>
@@ -30,7 +30,9 @@ inline constexpr long kMaxRasterPixels = 1L << 20;
 
 // `mesh` is a tessellation of `object.shape` (the object's own mesh is not read). Where the
 // shape has no true surface of its own (a cube, a mesh from a file), the truth is the mesh with
-// its vertex normals shaded per pixel, so Phong's estimate is 0 there. The object is estimated
+// its vertex normals shaded per pixel, so Phong's estimate is 0 there. A glTF material
+// (Material::surface) is shaded by its own rule (surface.glsl's, from its factors and COLOR_0;
+// its textures are not read), the lecture's materials by lighting.glsl's. The object is estimated
 // alone: other objects do not hide it, and a translucent one is scored as if opaque. Triangles
 // are clipped to the near and far planes as the device clips them; an object out of view gets
 // zero everywhere (nothing of it is seen, so any method is as good).

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The shading equation of SHADING_MODEL.md as lighting.glsl's shade() evaluates it, in double:
+// The shading equation of SHADING_MODEL.md as lighting.glsl's shade() evaluates it, in double,
+// and for glTF materials as surface.glsl's shadeSurface and shadeSplit evaluate it (their factors;
+// textures are not read):
 // what the automatic choice's estimate (error_estimate.hpp) shades its sample with, for each
-// method and for the true surface. Not the oracle's: oracle shares no code with this file.
+// method and for the true surface. Not the oracle's: oracle/ shares no code with this file.
 #pragma once
 
 #include <vector>
@@ -9,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "facet/scene.hpp"
+#include "facet/texture.hpp"
 
 namespace facet::detail {
 
@@ -21,6 +24,25 @@ class ShadingEquation {
   // `clampResult` false: lighting.glsl's shadeUnclamped (what Gouraud interpolates by default).
   glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& rawNormal, const Material& m,
                    bool clampResult = true) const;
+
+  // A glTF material at one point (docs/SHADING_MODEL.md, "Textured surfaces"): its factors, the
+  // base colour s already multiplied by the vertex colour where the method does so.
+  struct SurfacePoint {
+    glm::dvec3 kd{0.0}, ks{0.0}, ke{0.0};
+    double roughness = 1.0, shininess = 0.0;
+  };
+  static SurfacePoint surfacePoint(const SurfaceMaterial& surface, const glm::dvec3& baseColour);
+
+  // surface.glsl's shadeSurface (Phong, per fragment), clamped.
+  glm::dvec3 shadeSurface(const glm::dvec3& p, const glm::dvec3& rawNormal,
+                          const SurfacePoint& m) const;
+  // surface.glsl's shadeSplit (Gouraud per vertex, Flat per triangle): the parts D and S, each
+  // in [0, 65504] (in [0, 1] with `clampAtVertex`), combined per fragment by combineSplit.
+  void shadeSplit(const glm::dvec3& p, const glm::dvec3& rawNormal, const SurfacePoint& m,
+                  bool clampAtVertex, glm::dvec3& d, glm::dvec3& s) const;
+  // clamp(D c + S mix(1, c, metallic) + k_e), c the fragment's vertex colour.
+  static glm::dvec3 combineSplit(const SurfaceMaterial& surface, const glm::dvec3& d,
+                                 const glm::dvec3& s, const glm::dvec3& vertexColour);
 
  private:
   enum class Kind { Directional, Point, Spot };
@@ -35,6 +57,15 @@ class ShadingEquation {
     glm::dvec3 spotDirection{0.0, 0.0, -1.0};
     double cosCutoff = -1.0, exponent = 0.0, cosInner = 1.0, range = 0.0;
   };
+
+  // The direction to a light at p, its attenuation times its spot factor, and whether p is at
+  // the light (where only its ambient term counts).
+  struct LightAt {
+    glm::dvec3 l{0.0};
+    double factor = 1.0;
+    bool atPoint = false;
+  };
+  static LightAt lightAt(const EyeLight& light, const glm::dvec3& p);
 
   glm::dvec3 globalAmbient_;
   std::vector<EyeLight> lights_;
