@@ -3,7 +3,6 @@
 // data uses the constant IDs of shaders/spec_constants.h, which lighting.glsl declares by the
 // same names and nowhere by number; equal keys hash equal.
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -99,13 +98,19 @@ TEST(RenderPipelineKey, ShadersDeclareConstantsByTheSharedNames) {
   std::stringstream text;
   text << file.rdbuf();
   const std::string source = text.str();
-  const std::regex declaration(R"(constant_id\s*=\s*(\w+)\)\s*const\s+\w+\s+(\w+))");
+  // A line-by-line scan, not std::regex: GCC 12's <regex> trips -Wmaybe-uninitialized under
+  // the sanitizer build's -O2.
   std::set<std::string> names;
-  for (auto it = std::sregex_iterator(source.begin(), source.end(), declaration);
-       it != std::sregex_iterator(); ++it) {
-    const std::string id = (*it)[1];
-    const std::string name = (*it)[2];
-    EXPECT_EQ(id, "FACET_SC_" + name);
+  std::istringstream lines(source);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string layout, equals, id, qualifier, type, name;
+    if (!(words >> layout >> equals >> id >> qualifier >> type >> name)) continue;
+    if (layout != "layout(constant_id" || equals != "=" || qualifier != "const") continue;
+    ASSERT_FALSE(id.empty());
+    ASSERT_EQ(id.back(), ')') << line;
+    id.pop_back();
+    EXPECT_EQ(id, "FACET_SC_" + name) << line;
     names.insert(name);
   }
   EXPECT_EQ(names.size(), static_cast<std::size_t>(FACET_SC_COUNT));
