@@ -149,7 +149,9 @@ def adopted(document):
 def write_like(case, document, path):
     text = json.dumps(document).encode()
     if case.suffix != ".glb":
-        path.write_bytes(text)
+        # A byte order mark (which glTF forbids) stays, so that the copy keeps that error too.
+        bom = b"\xef\xbb\xbf" if case.read_bytes().startswith(b"\xef\xbb\xbf") else b""
+        path.write_bytes(bom + text)
         return
     data = case.read_bytes()
     length = struct.unpack_from("<I", data, 12)[0]

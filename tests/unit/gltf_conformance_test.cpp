@@ -577,6 +577,240 @@ TEST(ValidationRules, MorphTargetWithoutBaseAccessorIsANote) {
       << warningsOf(model);
 }
 
+TEST(ValidationRules, InvalidUriWithAColonOutsideASchemeIsRefusedNamingIt) {
+  Json d = triangle();
+  d["images"] = {{{"uri", ":"}}};
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: images[0].uri = \":\": not a valid URI: the ':' at character 0 would end a "
+            "scheme, but \"\" is not one (a letter, then letters, digits, '+', '-' or '.')");
+  d = triangle();
+  d["buffers"].push_back({{"byteLength", 4}, {"uri", "a b:c.bin"}});
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: buffers[1].uri = \"a b:c.bin\": not a valid URI: the ':' at character 3 "
+            "would end a scheme, but \"a b\" is not one (a letter, then letters, digits, '+', "
+            "'-' or '.')");
+  // A scheme is a URI, but Facet follows none, for images as for buffers, read or not.
+  d = triangle();
+  d["images"] = {{{"uri", "foo:bar.png"}}};
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: images[0].uri = \"foo:bar.png\": URI schemes (foo:) are not followed: only "
+            "relative file paths and base64 data URIs are read");
+  // A colon after the first '/' is part of a path.
+  d = triangle();
+  d["images"] = {{{"uri", "maps/a:b.png"}}};
+  EXPECT_EQ(errorOf(d), "(no error)");
+}
+
+TEST(ValidationRules, InvalidDataUriIsRefusedNamingIt) {
+  Json d = triangle();
+  d["images"] = {{{"uri", "data:image/png;base64,`"}}};
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: images[0].uri = \"data:image/png;base64,`\": not a valid data URI: '`' at "
+            "character 22 is not base64 (A-Z, a-z, 0-9, '+', '/', '=' at the end)");
+  d["images"][0]["uri"] = "data:image/png,abc";
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: images[0].uri = \"data:image/png,abc\": not a data URI Facet reads: image "
+            "data URIs must be data:<type>;base64,<data>");
+  d["images"][0]["uri"] = "data:image/png;base64,AAAAA";
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: images[0].uri = \"data:image/png;base64,AAAAA\": not a valid data URI: 5 "
+            "base64 characters cannot encode whole bytes");
+  // tinygltf would keep the bytes before the break and read the buffer short.
+  d = triangle();
+  const std::string written = d["buffers"][0]["uri"];
+  const std::string uri = written.substr(0, 40) + "*" + written.substr(40);
+  d["buffers"][0]["uri"] = uri;
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: buffers[0].uri = \"" + uri.substr(0, 56) +
+                "...: not a valid data URI: '*' at character 40 is not base64 (A-Z, a-z, 0-9, "
+                "'+', '/', '=' at the end)");
+}
+
+TEST(ValidationRules, OneOfMismatchAnImageWithoutUriOrBufferViewIsRefused) {
+  Json d = triangle();
+  d["images"] = {Json::object()};
+  EXPECT_EQ(errorOf(d), "t.gltf: images[0] = {}: an image needs a uri or a bufferView");
+}
+
+TEST(ValidationRules, InvalidJsonAByteOrderMarkIsANote) {
+  const GltfModel model = parseText("\xEF\xBB\xBF" + triangle().dump());
+  EXPECT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: the JSON starts with a UTF-8 byte order mark, which glTF "
+                         "forbids: read without it"))
+      << warningsOf(model);
+  EXPECT_EQ(load(triangle()).warnings.size(), 1u);  // the headlight alone
+}
+
+TEST(ValidationRules, ValueNotInRangeANumberTooLargeForADoubleNamesItsField) {
+  std::string text = triangle().dump();
+  const std::string node = "{\"mesh\":0,\"name\":\"tri\"}";
+  ASSERT_NE(text.find(node), std::string::npos);
+  text.replace(text.find(node), node.size(),
+               "{\"mesh\":0,\"name\":\"tri\",\"translation\":[0,\n-1e309,0]}");
+  try {
+    parseText(text);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "t.gltf: nodes[0].translation[1] = -1e309: a number too large for a double (JSON "
+              "line 2)");
+  }
+}
+
+TEST(ValidationRules, NodeMatrixTrsIsANoteAndTheMatrixIsUsed) {
+  Json d = triangle();
+  d["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 2, 0, 0, 1};
+  d["nodes"][0]["translation"] = {5, 0, 0};
+  d["nodes"][0]["scale"] = {3, 3, 3};
+  const GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_EQ(model.scene.objects[0].model[3][0], 2.0f);
+  EXPECT_EQ(model.scene.objects[0].model[0][0], 1.0f);
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: nodes with both a matrix and translation, rotation or scale "
+                         "(glTF allows one or the other; the matrix is used): nodes[0] "
+                         "(translation/scale)"))
+      << warningsOf(model);
+}
+
+TEST(ValidationRules, NodeMatrixNonTrsIsANoteAndDrawingGoesOn) {
+  // A shear: columns (1, 0, 0) and (1, 1, 0) are not orthogonal.
+  Json d = triangle();
+  d["nodes"][0]["matrix"] = {1, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_EQ(model.scene.objects[0].model[1][0], 1.0f);
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: node matrices that are not a translation, rotation and scale "
+                         "(glTF requires one; drawn as the matrix gives it): "
+                         "nodes[0].matrix = [1,0,0,0,1,1,0,0,0,0,1,0,0,0,0,1]"))
+      << warningsOf(model);
+  // A rotation about z by 90 degrees times a scale (2, 3, 1), translated: decomposable, silent.
+  d["nodes"][0]["matrix"] = {0, 2, 0, 0, -3, 0, 0, 0, 0, 0, 1, 0, 4, 5, 6, 1};
+  model = load(d);
+  EXPECT_EQ(model.warnings.size(), 1u) << warningsOf(model);  // the headlight alone
+  // Outside the drawn scene too.
+  d = triangle();
+  d["nodes"].push_back({{"matrix", {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}}});
+  model = load(d);
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: node matrices that are not a translation, rotation and scale "
+                         "(glTF requires one; drawn as the matrix gives it): "
+                         "nodes[1].matrix = [1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1]"))
+      << warningsOf(model);
+}
+
+TEST(ValidationRules, RotationNonUnitIsANoteAndTheQuaternionNormalised) {
+  Json d = triangle();
+  d["nodes"][0]["rotation"] = {0, 0, 2, 0};  // 180 degrees about z, length 2
+  GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_NEAR(model.scene.objects[0].model[0][0], -1.0f, 1e-6f);
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: node rotations that are not unit quaternions (glTF requires "
+                         "one; normalised): nodes[0].rotation = [0,0,2,0] (length 2)"))
+      << warningsOf(model);
+  // A unit quaternion as float data stores it (to about 1e-7) is silent.
+  d["nodes"][0]["rotation"] = {0, 0, 0.70710677, 0.70710677};
+  model = load(d);
+  EXPECT_EQ(model.warnings.size(), 1u) << warningsOf(model);  // the headlight alone
+}
+
+TEST(ValidationRules, NodeLoopIsRefusedWhereverItIs) {
+  // Nodes 1 -> 2 -> 3 -> 1, which no scene draws.
+  Json d = triangle();
+  d["nodes"].push_back({{"children", {2}}});
+  d["nodes"].push_back({{"children", {3}}});
+  d["nodes"].push_back({{"children", {1}}});
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: nodes[1] = (its own ancestor): the children form a cycle (nodes[1] -> "
+            "nodes[2] -> nodes[3] -> nodes[1]): glTF's nodes form trees");
+  d["nodes"][3]["children"] = {3};
+  d["nodes"][2].erase("children");
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: nodes[3] = (its own ancestor): the children form a cycle (nodes[3] -> "
+            "nodes[3]): glTF's nodes form trees");
+}
+
+TEST(ValidationRules, NodeParentOverrideIsRefusedWhereverItIs) {
+  Json d = triangle();
+  d["nodes"].push_back({{"children", {3}}});
+  d["nodes"].push_back({{"children", {3}}});
+  d["nodes"].push_back(Json::object({{"name", "shared"}}));
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: nodes[2].children[0] = 3: nodes[3] already has a parent (nodes[1]): a node "
+            "may have one parent (glTF's nodes form trees)");
+}
+
+TEST(ValidationRules, SceneNonRootNodeIsRefused) {
+  Json d = triangle();
+  d["nodes"].push_back({{"children", {0}}});
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: scenes[0].nodes[0] = 0: nodes[0] is a child of nodes[1]: a scene lists root "
+            "nodes only (its parent's transform would be lost)");
+  // In a scene that is not drawn too.
+  d = triangle();
+  d["nodes"].push_back({{"children", {2}}});
+  d["nodes"].push_back(Json::object({{"name", "child"}}));
+  d["scenes"].push_back({{"nodes", {2}}});
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: scenes[1].nodes[0] = 2: nodes[2] is a child of nodes[1]: a scene lists root "
+            "nodes only (its parent's transform would be lost)");
+}
+
+TEST(ValidationRules, UnsatisfiedDependencyOfANodeLightWithoutTheLightsIsRefused) {
+  Json d = triangle();
+  d["extensionsUsed"] = {"KHR_lights_punctual"};
+  d["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", 0}}}};
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: nodes[0].extensions.KHR_lights_punctual.light = 0: no such light: the file "
+            "has no lights (extensions.KHR_lights_punctual.lights at its top level is missing or "
+            "empty)");
+  d["extensions"] = {{"KHR_lights_punctual", Json::object()}};
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: nodes[0].extensions.KHR_lights_punctual.light = 0: no such light: the file "
+            "has no lights (extensions.KHR_lights_punctual.lights at its top level is missing or "
+            "empty)");
+}
+
+TEST(ValidationRules, UndefinedPropertyASpotLightWithoutSpotIsRefused) {
+  Json d = triangle();
+  d["extensionsUsed"] = {"KHR_lights_punctual"};
+  d["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "spot"}}}}}}};
+  EXPECT_EQ(errorOf(d),
+            "t.gltf: extensions.KHR_lights_punctual.lights[0].spot = (missing): required by type "
+            "\"spot\"");
+}
+
+TEST(ValidationRules, ExtensionsInTheirPlacesAreNotNotedAsMisplaced) {
+  // KHR_materials_variants at the root and in a primitive; KHR_texture_transform in a
+  // textureInfo of a material extension.
+  Json d = triangle();
+  d["extensionsUsed"] = {"KHR_materials_variants", "KHR_materials_sheen", "KHR_texture_transform"};
+  d["extensions"] = {{"KHR_materials_variants", {{"variants", {{{"name", "plain"}}}}}}};
+  d["meshes"][0]["primitives"][0]["extensions"] = {
+      {"KHR_materials_variants", {{"mappings", {{{"material", 0}, {"variants", {0}}}}}}}};
+  d["meshes"][0]["primitives"][0]["material"] = 0;
+  d["materials"] = {
+      {{"extensions",
+        {{"KHR_materials_sheen",
+          {{"sheenColorTexture",
+            {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {2, 2}}}}}}}}}}}}}};
+  d["textures"] = {Json::object({{"name", "unused"}})};
+  GltfModel model = load(d);
+  for (const std::string& w : model.warnings)
+    EXPECT_EQ(w.find("specification defines none"), std::string::npos) << w;
+  // On the mesh (not its primitive) variants are misplaced.
+  d["meshes"][0]["extensions"] = {
+      {"KHR_materials_variants", {{"mappings", {{{"material", 0}, {"variants", {0}}}}}}}};
+  model = load(d);
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: extensions where their specification defines none (ignored "
+                         "there): meshes[0].extensions.KHR_materials_variants"))
+      << warningsOf(model);
+}
+
 // ---- Valid files that Facet used to refuse -------------------------------------------------
 
 TEST(ValidFiles, AnUnusedBufferWithoutUriInAGltfIsANote) {
@@ -706,6 +940,64 @@ TEST(ValidFiles, ABufferDataUriWithoutBase64IsDecodedAsRfc2397Says) {
   EXPECT_EQ(errorOf(d),
             "t.gltf: buffers[0].uri = \"data:application/gltf-buffer,%4\": not a valid data URI: "
             "'%' at character 29 must be followed by two hexadecimal digits");
+}
+
+TEST(ValidFiles, ATriangleListOfFourVerticesDrawsItsWholeTriangleWithANote) {
+  std::vector<float> positions = kTriangle;
+  positions.insert(positions.end(), {1, 1, 0});
+  Json d = triangle(positions);
+  d["accessors"][0]["count"] = 4;
+  d["bufferViews"][0]["byteLength"] = 48;
+  d["buffers"][0]["byteLength"] = 48;
+  const GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_EQ(model.scene.objects[0].mesh->triangleCount(), 1u);
+  EXPECT_TRUE(hasWarning(model,
+                         "t.gltf: meshes[0].primitives[0]: 4 vertices in a triangle list, not a "
+                         "multiple of 3: the last 1 ignored"))
+      << warningsOf(model);
+}
+
+TEST(ValidFiles, APrimitiveWithoutPositionIsSkippedWithANote) {
+  Json d = triangleWithSpareAccessor();
+  d["meshes"][0]["primitives"].push_back({{"attributes", {{"NORMAL", 1}}}});
+  const GltfModel model = load(d);
+  EXPECT_EQ(model.scene.objects.size(), 1u);
+  EXPECT_TRUE(
+      hasWarning(model,
+                 "t.gltf: meshes[0].primitives[1].attributes.POSITION = (missing): skipped: no "
+                 "vertices to draw"))
+      << warningsOf(model);
+}
+
+TEST(ValidFiles, IndicesWithoutABufferViewAreZerosButForTheirSparseElements) {
+  Json d = triangle();
+  d["accessors"].push_back({{"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
+  d["meshes"][0]["primitives"][0]["indices"] = 1;
+  GltfModel model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u) << warningsOf(model);
+  const Mesh& zeros = *model.scene.objects[0].mesh;
+  EXPECT_EQ(zeros.triangleCount(), 1u);
+  for (std::uint32_t i : zeros.indices) EXPECT_EQ(zeros.positions[i], glm::vec3(0.0f));
+  // Sparse elements 1 and 2 (unsigned byte indices 1, 2 in bytes 0-1; unsigned short values
+  // 1, 2 in bytes 4-7 of buffer 1) make the triangle 0, 1, 2.
+  const std::string sparse("\x01\x02\x00\x00\x01\x00\x02\x00", 8);
+  d["buffers"].push_back(
+      {{"byteLength", 8}, {"uri", "data:application/octet-stream;base64," + test::base64(sparse)}});
+  d["bufferViews"].push_back({{"buffer", 1}, {"byteLength", 2}});
+  d["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 4}, {"byteLength", 4}});
+  d["accessors"][1]["sparse"] = {{"count", 2},
+                                 {"indices", {{"bufferView", 1}, {"componentType", 5121}}},
+                                 {"values", {{"bufferView", 2}}}};
+  model = load(d);
+  ASSERT_EQ(model.scene.objects.size(), 1u) << warningsOf(model);
+  const Mesh& mesh = *model.scene.objects[0].mesh;
+  ASSERT_EQ(mesh.triangleCount(), 1u);
+  EXPECT_EQ(mesh.positions[mesh.indices[0]], glm::vec3(0, 0, 0));
+  EXPECT_EQ(mesh.positions[mesh.indices[1]], glm::vec3(1, 0, 0));
+  EXPECT_EQ(mesh.positions[mesh.indices[2]], glm::vec3(0, 1, 0));
+  // The buffer view and buffer tinygltf was given are not in the model.
+  EXPECT_EQ(model.warnings.size(), 1u) << warningsOf(model);
 }
 
 }  // namespace

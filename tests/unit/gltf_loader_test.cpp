@@ -413,6 +413,16 @@ TEST(Nodes, ACycleOrASharedChildIsRefused) {
   Json document = triangleDocument(embedded());
   document["nodes"] = Json::parse(R"([{"mesh": 0, "children": [1]}, {"children": [0]}])");
   EXPECT_EQ(errorOf(document),
+            "t.gltf: nodes[0] = (its own ancestor): the children form a cycle (nodes[0] -> "
+            "nodes[1] -> nodes[0]): glTF's nodes form trees");
+  document["nodes"] = Json::parse(R"([{"mesh": 0, "children": [2]}, {"children": [2]}, {}])");
+  EXPECT_EQ(errorOf(document),
+            "t.gltf: nodes[1].children[0] = 2: nodes[2] already has a parent (nodes[0]): a node "
+            "may have one parent (glTF's nodes form trees)");
+  // A scene listing a root twice reaches it twice.
+  document["nodes"] = Json::parse(R"([{"mesh": 0}])");
+  document["scenes"][0]["nodes"] = {0, 0};
+  EXPECT_EQ(errorOf(document),
             "t.gltf: nodes[0] = (reached twice): a node may have one parent and appear once in a "
             "scene (glTF's nodes form trees)");
 }

@@ -46,12 +46,29 @@ class JsonTooDeep : public std::runtime_error {
   std::size_t limit_;
 };
 
+// A number too large for a double ("1e309") in parseJsonDocument: path() is the value's place
+// ("nodes[0].translation[0]", empty for the document itself), token() the number as written,
+// byte() its 0-based offset in the text.
+class JsonNumberTooLarge : public std::runtime_error {
+ public:
+  JsonNumberTooLarge(std::string path, std::string token, std::size_t byte);
+  const std::string& path() const noexcept { return path_; }
+  const std::string& token() const noexcept { return token_; }
+  std::size_t byte() const noexcept { return byte_; }
+
+ private:
+  std::string path_;
+  std::string token_;
+  std::size_t byte_;
+};
+
 // The reader of parseStrictJson for a format that words its own messages (glTF): the same one
 // pass in time linear in the text, and a key given twice in one object is the same InputError
 // (naming `source` and the key's path, "nodes[3].mesh"). But the text is standard JSON (no
-// comments), nesting deeper than `maxDepth` levels throws JsonTooDeep, and a syntax error or a
-// number too large for a double is thrown as nlohmann's parse_error or out_of_range, for the
-// caller to word. When `valuesRead` is set, the number of values built is added there.
+// comments), nesting deeper than `maxDepth` levels throws JsonTooDeep, a number too large for
+// a double throws JsonNumberTooLarge (naming its path), and a syntax error is thrown as
+// nlohmann's parse_error, for the caller to word. When `valuesRead` is set, the number of values
+// built is added there.
 nlohmann::ordered_json parseJsonDocument(std::string_view text, const std::string& source,
                                          std::size_t maxDepth, std::size_t* valuesRead = nullptr);
 

@@ -147,7 +147,7 @@ GltfModel gltf::parseGltfCounted(const std::uint8_t* bytes, std::size_t size,
   gltf::FileGuard guard(source, baseDir, options);
   const bool binary = gltf::looksLikeGlb(bytes, size);
   gltf::GlbLayout glb;
-  std::optional<std::string> amended;
+  std::optional<gltf::AmendedDocument> amended;
   if (binary) {
     glb = gltf::checkGlb(bytes, size, source);
     amended =
@@ -165,9 +165,9 @@ GltfModel gltf::parseGltfCounted(const std::uint8_t* bytes, std::size_t size,
   std::size_t glbLength = glb.length;
   if (amended) {
     if (binary) {
-      rebuilt = gltf::rebuildGlb(bytes, glb, *amended);
+      rebuilt = gltf::rebuildGlb(bytes, glb, amended->json);
     } else {
-      rebuilt.assign(amended->begin(), amended->end());
+      rebuilt.assign(amended->json.begin(), amended->json.end());
     }
     bytes = rebuilt.data();
     size = rebuilt.size();
@@ -196,6 +196,12 @@ GltfModel gltf::parseGltfCounted(const std::uint8_t* bytes, std::size_t size,
   }
   if (!loaded) throw InputError(source, "(document)", "", "glTF: " + trimmed(error));
   if (!warning.empty()) result.warnings.push_back(source + ": " + trimmed(warning));
+  if (amended && !amended->viewlessIndices.empty()) {
+    // The buffer view and buffer added for tinygltf go again (precheck.hpp).
+    for (std::size_t i : amended->viewlessIndices) model.accessors[i].bufferView = -1;
+    model.bufferViews.pop_back();
+    model.buffers.pop_back();
+  }
 
   Converter(model, source, options, result, counted, guard, images).run();
   return result;

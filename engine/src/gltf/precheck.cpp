@@ -1,5 +1,6 @@
 #include "gltf/precheck.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <string_view>
 
@@ -87,16 +88,28 @@ GlbLayout checkGlb(const std::uint8_t* bytes, std::size_t size, const std::strin
   return layout;
 }
 
-std::optional<std::string> precheckDocument(const char* json, std::size_t length,
-                                            const std::string& source, const GltfLimits& limits,
-                                            bool binary, std::size_t binLength,
-                                            bool allowParentSegments,
-                                            std::vector<std::string>& warnings,
-                                            std::size_t* jsonValues) {
+std::optional<AmendedDocument> precheckDocument(const char* json, std::size_t length,
+                                                const std::string& source, const GltfLimits& limits,
+                                                bool binary, std::size_t binLength,
+                                                bool allowParentSegments,
+                                                std::vector<std::string>& warnings,
+                                                std::size_t* jsonValues) {
+  const std::string_view text(json, length);
+  // glTF forbids a byte order mark (JSON text is UTF-8 without one); the parser skips it, and
+  // the document is read as it would be without it.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF")
+    warnings.push_back(source + ": the " + (binary ? "JSON chunk" : "JSON") +
+                       " starts with a UTF-8 byte order mark, which glTF forbids: read without it");
   Json root;
   try {
-    root =
-        parseJsonDocument(std::string_view(json, length), source, limits.maxJsonDepth, jsonValues);
+    root = parseJsonDocument(text, source, limits.maxJsonDepth, jsonValues);
+  } catch (const JsonNumberTooLarge& e) {
+    const std::size_t line =
+        1 + static_cast<std::size_t>(std::count(
+                text.begin(),
+                text.begin() + static_cast<std::ptrdiff_t>(std::min(e.byte(), length)), '\n'));
+    throw InputError(source, e.path().empty() ? "(document)" : e.path(), e.token(),
+                     "a number too large for a double (JSON line " + std::to_string(line) + ")");
   } catch (const JsonTooDeep& e) {
     throw InputError(source, "(document)", "(nested " + std::to_string(e.depth()) + " deep)",
                      "JSON nested deeper than " + std::to_string(e.limit()) + " levels");
@@ -107,10 +120,9 @@ std::optional<std::string> precheckDocument(const char* json, std::size_t length
       why = why.substr(bracket + 2);
     throw InputError(source, "(document)", binary ? "JSON chunk" : "JSON", "invalid JSON: " + why);
   }
-  if (!precheck::Checker(source, limits, binary, binLength, allowParentSegments, warnings)
-           .check(root))
-    return std::nullopt;
-  return root.dump();
+  precheck::Checker checker(source, limits, binary, binLength, allowParentSegments, warnings);
+  if (!checker.check(root)) return std::nullopt;
+  return AmendedDocument{root.dump(), checker.viewlessIndices()};
 }
 
 std::vector<std::uint8_t> rebuildGlb(const std::uint8_t* bytes, const GlbLayout& layout,

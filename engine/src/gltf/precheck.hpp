@@ -27,19 +27,29 @@ struct GlbLayout {
 bool looksLikeGlb(const std::uint8_t* bytes, std::size_t size);
 GlbLayout checkGlb(const std::uint8_t* bytes, std::size_t size, const std::string& source);
 
+// The document to hand to tinygltf instead of the file's JSON (precheckDocument).
+struct AmendedDocument {
+  std::string json;
+  // Accessors that primitives read as indices and that have no bufferView (all zeros, but for
+  // their sparse elements): tinygltf 2.7 refuses such a primitive, so `json` points them at a
+  // buffer view over a one-byte buffer, both added at the end of their arrays, which the loader
+  // removes again (and the accessors' bufferView with them) once tinygltf has read the file.
+  std::vector<std::size_t> viewlessIndices;
+};
+
 // Throws InputError for the first problem; appends what Facet will ignore to `warnings`. The
 // JSON is read in one pass (parseJsonDocument: linear in its length, a key given twice in one
 // object refused); when `jsonValues` is set, the number of values built is added there.
 // Returns the document to hand to tinygltf instead of `json` when valid glTF had to be amended
 // for it (docs/GLTF.md, "Validation rules": integers written 1.0, a buffer without a uri that
-// nothing uses, a data URI without ";base64", an accessor type nothing reads); the values that
-// Facet draws from are never changed.
-std::optional<std::string> precheckDocument(const char* json, std::size_t length,
-                                            const std::string& source, const GltfLimits& limits,
-                                            bool binary, std::size_t binLength,
-                                            bool allowParentSegments,
-                                            std::vector<std::string>& warnings,
-                                            std::size_t* jsonValues = nullptr);
+// nothing uses, a data URI without ";base64", an accessor type nothing reads, indices without
+// a buffer view); the values that Facet draws from are never changed.
+std::optional<AmendedDocument> precheckDocument(const char* json, std::size_t length,
+                                                const std::string& source, const GltfLimits& limits,
+                                                bool binary, std::size_t binLength,
+                                                bool allowParentSegments,
+                                                std::vector<std::string>& warnings,
+                                                std::size_t* jsonValues = nullptr);
 
 // The GLB with its JSON chunk replaced by `json` (the BIN chunk copied as it is).
 std::vector<std::uint8_t> rebuildGlb(const std::uint8_t* bytes, const GlbLayout& layout,

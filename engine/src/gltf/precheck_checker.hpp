@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The precheck's Checker: one pass over the parsed JSON (precheck_document.cpp), then every
-// entry's references and required members (precheck_references.cpp) and every image and
-// buffer URI (precheck_uris.cpp), each failure an InputError naming the field as a JSON path.
+// entry's references and required members (precheck_references.cpp; the nodes and their trees
+// in precheck_nodes.cpp) and every image and buffer URI (precheck_uris.cpp), each failure an
+// InputError naming the field as a JSON path.
 // precheck.cpp runs it (precheckDocument) after the GLB container's checks.
 #pragma once
 
@@ -68,6 +69,9 @@ class Checker {
 
   // True when `root` was amended for tinygltf (docs/GLTF.md, "Validation rules").
   bool check(Json& root);
+  // The index accessors without a buffer view that the amended document gave one
+  // (AmendedDocument).
+  const std::vector<std::size_t>& viewlessIndices() const { return viewlessIndices_; }
 
  private:
   [[noreturn]] void fail(const std::string& field, const Json& value,
@@ -145,6 +149,10 @@ class Checker {
   void index(const Json& value, const std::string& field, const std::string& target,
              std::size_t count) const {
     const std::uint64_t i = unsignedInteger(value, field);
+    if (i >= count && target == "KHR_lights_punctual.lights" && count == 0)
+      fail(field, value,
+           "no such light: the file has no lights (extensions.KHR_lights_punctual.lights at its "
+           "top level is missing or empty)");
     if (i >= count) {
       // Textures, images and samplers in the words the texture table has always used.
       const std::string what = target == "textures"   ? "texture"
@@ -175,10 +183,11 @@ class Checker {
   void integer(Json& value, const Path& path);
   void report();
 
-  // Each kind of entry (precheck_references.cpp).
+  // Each kind of entry (precheck_references.cpp; nodes: precheck_nodes.cpp).
   void checkAsset(const Json& root) const;
   void checkRequiredExtensions(const Json& root) const;
-  void checkNode(const Json& node, const std::string& prefix) const;
+  void checkNode(const Json& node, const std::string& prefix);
+  void checkNodeTrees(const Json& nodes, const Json& scenes) const;
   void checkMesh(const Json& mesh, const std::string& prefix);
   void checkTextureInfo(const Json& object, const char* key, const std::string& prefix) const;
   void checkMaterial(const Json& material, const std::string& prefix) const;
@@ -191,6 +200,7 @@ class Checker {
   void checkSparse(const Json& sparse, const std::string& field) const;
   void checkBufferView(const Json& view, const std::string& prefix,
                        const std::vector<std::uint64_t>& bufferLengths) const;
+  void viewForViewlessIndices(Json& root);
 
   // Images and buffers: their URIs (precheck_uris.cpp).
   void checkImage(const Json& image, const std::string& prefix);
@@ -211,8 +221,10 @@ class Checker {
   Json scratch_;
   std::set<std::string> declared_;
   std::map<std::size_t, std::string> readBy_;  // accessor -> the first primitive field reading it
+  std::set<std::size_t> readAsIndices_;
+  std::vector<std::size_t> viewlessIndices_;
   std::vector<std::string> empty_, misplaced_, undeclared_, untyped_, noBase_, unusedBuffers_,
-      notes_;
+      matrixAndTrs_, nonTrsMatrix_, nonUnitRotation_, notes_;
 };
 
 }  // namespace facet::gltf::precheck

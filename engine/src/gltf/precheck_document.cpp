@@ -45,6 +45,7 @@ bool Checker::check(Json& root) {
   }
   const Json& nodes = arrayOf(root, "nodes");
   for (std::size_t i = 0; i < nodes.size(); ++i) checkNode(nodes[i], at("nodes", i));
+  checkNodeTrees(nodes, scenes);
   const Json& meshes = arrayOf(root, "meshes");
   for (std::size_t i = 0; i < meshes.size(); ++i) checkMesh(meshes[i], at("meshes", i));
   const Json& materials = arrayOf(root, "materials");
@@ -56,8 +57,13 @@ bool Checker::check(Json& root) {
   for (std::size_t i = 0; i < cameras.size(); ++i) checkCamera(cameras[i], at("cameras", i));
   const Json& lightList = lights(root);
   for (std::size_t i = 0; i < lightList.size(); ++i) {
-    if (!find(lightList[i], "type"))
-      missing(at(at("extensions.KHR_lights_punctual.lights", i), "type"));
+    const std::string prefix = at("extensions.KHR_lights_punctual.lights", i);
+    const Json* type = find(lightList[i], "type");
+    if (!type) missing(at(prefix, "type"));
+    // UNDEFINED_PROPERTY: tinygltf's own refusal ("Spot light description not found.") named
+    // no light.
+    if (*type == "spot" && !find(lightList[i], "spot"))
+      throw InputError(source_, at(prefix, "spot"), "(missing)", "required by type \"spot\"");
   }
   const Json& skins = arrayOf(root, "skins");
   for (std::size_t i = 0; i < skins.size(); ++i) checkSkin(skins[i], at("skins", i));
@@ -82,6 +88,7 @@ bool Checker::check(Json& root) {
     bufferLengths.push_back(checkBuffer(buffers[i], at("buffers", i), i, used[i] != 0));
   for (std::size_t i = 0; i < views.size(); ++i)
     checkBufferView(views[i], at("bufferViews", i), bufferLengths);
+  viewForViewlessIndices(root);
   report();
   return amended_;
 }
@@ -135,9 +142,9 @@ void Checker::walkExtensions(Json& extensions, const Path& path, Kind owner) {
     if (!declared_.count(name)) undeclared_.push_back(child.text());
     const auto places = extensionPlaces(name);
     if (!places) continue;  // an extension Facet does not know: its members are its own
-    if (std::find(places->begin(), places->end(), owner) == places->end())
-      misplaced_.push_back(child.text());
-    walk(it.value(), child, Kind::Other);
+    const bool placed = std::find(places->begin(), places->end(), owner) != places->end();
+    if (!placed) misplaced_.push_back(child.text());
+    walk(it.value(), child, placed ? extensionKind(name, owner) : Kind::Other);
   }
 }
 
@@ -176,6 +183,21 @@ void Checker::report() {
   if (!unusedBuffers_.empty())
     warnings_.push_back(source_ + ": buffers without a uri that no buffer view uses (ignored): " +
                         listed(unusedBuffers_));
+  if (!matrixAndTrs_.empty())
+    warnings_.push_back(source_ +
+                        ": nodes with both a matrix and translation, rotation or scale (glTF "
+                        "allows one or the other; the matrix is used): " +
+                        listed(matrixAndTrs_));
+  if (!nonTrsMatrix_.empty())
+    warnings_.push_back(source_ +
+                        ": node matrices that are not a translation, rotation and scale (glTF "
+                        "requires one; drawn as the matrix gives it): " +
+                        listed(nonTrsMatrix_));
+  if (!nonUnitRotation_.empty())
+    warnings_.push_back(source_ +
+                        ": node rotations that are not unit quaternions (glTF requires one; "
+                        "normalised): " +
+                        listed(nonUnitRotation_));
   for (const std::string& text : notes_) warnings_.push_back(source_ + ": " + text);
 }
 

@@ -36,29 +36,6 @@ void Checker::checkRequiredExtensions(const Json& root) const {
   }
 }
 
-void Checker::checkNode(const Json& node, const std::string& prefix) const {
-  if (const Json* children = find(node, "children")) {
-    requireArray(*children, at(prefix, "children"));
-    for (std::size_t c = 0; c < children->size(); ++c)
-      index((*children)[c], at(at(prefix, "children"), c), "nodes");
-  }
-  indexIfPresent(node, "mesh", prefix, "meshes");
-  indexIfPresent(node, "camera", prefix, "cameras");
-  indexIfPresent(node, "skin", prefix, "skins");
-  if (const Json* v = find(node, "matrix")) numbers(*v, at(prefix, "matrix"), 16);
-  if (const Json* v = find(node, "translation")) numbers(*v, at(prefix, "translation"), 3);
-  if (const Json* v = find(node, "rotation")) numbers(*v, at(prefix, "rotation"), 4);
-  if (const Json* v = find(node, "scale")) numbers(*v, at(prefix, "scale"), 3);
-  if (const Json* extensions = find(node, "extensions")) {
-    if (const Json* punctual = find(*extensions, "KHR_lights_punctual")) {
-      const std::string field = at(prefix, "extensions.KHR_lights_punctual.light");
-      const Json* light = find(*punctual, "light");
-      if (!light) throw InputError(source_, field, "(missing)", "the node's light is required");
-      index(*light, field, "lights");
-    }
-  }
-}
-
 void Checker::checkMesh(const Json& mesh, const std::string& prefix) {
   const Json* primitives = find(mesh, "primitives");
   const std::string field = at(prefix, "primitives");
@@ -82,6 +59,7 @@ void Checker::checkMesh(const Json& mesh, const std::string& prefix) {
     if (const Json* v = find(primitive, "indices")) {
       index(*v, at(pre, "indices"), "accessors");
       readBy_.try_emplace(v->get<std::size_t>(), at(pre, "indices"));
+      readAsIndices_.insert(v->get<std::size_t>());
     }
     indexIfPresent(primitive, "material", pre, "materials");
     if (const Json* v = find(primitive, "mode")) {
@@ -197,6 +175,7 @@ void Checker::checkAnimation(const Json& animation, const std::string& prefix) c
 void Checker::checkAccessor(Json& accessor, const std::string& prefix, std::size_t self) {
   const Json* view = find(accessor, "bufferView");
   if (view) index(*view, at(prefix, "bufferView"), "bufferViews");
+  if (!view && readAsIndices_.count(self)) viewlessIndices_.push_back(self);
   if (const Json* v = find(accessor, "byteOffset")) {
     unsignedInteger(*v, at(prefix, "byteOffset"));
     // UNSATISFIED_DEPENDENCY: an offset into no buffer view (the elements would be zeros).
@@ -276,6 +255,23 @@ void Checker::checkBufferView(const Json& view, const std::string& prefix,
     if (stride < 4 || stride > 252 || stride % 4 != 0)
       fail(at(prefix, "byteStride"), *v, "must be a multiple of 4 in [4, 252]");
   }
+}
+
+// tinygltf 2.7 refuses a primitive whose indices have no buffer view ("accessor[0] invalid
+// bufferView"), which glTF allows (zeros, but for the sparse elements): they are pointed at a
+// one-byte buffer view of a one-byte buffer, added last, which the loader takes away again.
+void Checker::viewForViewlessIndices(Json& root) {
+  if (viewlessIndices_.empty()) return;
+  // Both members first: adding one moves the root's others.
+  for (const char* key : {"buffers", "bufferViews"})
+    if (!root.contains(key)) root[key] = Json::array();
+  Json& buffers = root["buffers"];
+  Json& views = root["bufferViews"];
+  buffers.push_back({{"byteLength", 1}, {"uri", "data:application/octet-stream;base64,AA=="}});
+  views.push_back({{"buffer", buffers.size() - 1}, {"byteLength", 1}});
+  Json& accessors = root["accessors"];
+  for (std::size_t i : viewlessIndices_) accessors[i]["bufferView"] = views.size() - 1;
+  amended_ = true;
 }
 
 }  // namespace facet::gltf::precheck

@@ -51,6 +51,12 @@ Kind entryKind(std::string_view topLevelArray) {
 
 Kind memberKind(Kind owner, std::string_view key) {
   if (key == "attributes") return Kind::IndexMap;
+  // The material extensions' textures (sheenColorTexture, clearcoatNormalTexture, ...) are
+  // textureInfos, where KHR_texture_transform is in its place.
+  constexpr std::string_view kTexture = "Texture";
+  if (owner == Kind::MaterialExtension && key.size() > kTexture.size() &&
+      key.substr(key.size() - kTexture.size()) == kTexture)
+    return Kind::TextureInfo;
   if (owner == Kind::Material && key == "pbrMetallicRoughness") return Kind::PbrMetallicRoughness;
   if (owner == Kind::Material &&
       (key == "normalTexture" || key == "occlusionTexture" || key == "emissiveTexture"))
@@ -76,8 +82,16 @@ std::optional<std::vector<Kind>> extensionPlaces(std::string_view name) {
   if (name == "KHR_draco_mesh_compression") return V{Kind::Primitive};
   if (name == "KHR_texture_basisu" || name == "EXT_texture_webp") return V{Kind::Texture};
   if (name == "EXT_meshopt_compression") return V{Kind::Buffer, Kind::BufferView};
+  // Variants list themselves at the root and map materials in the primitives.
+  if (name == "KHR_materials_variants") return V{Kind::Root, Kind::Primitive};
   if (name.rfind("KHR_materials_", 0) == 0) return V{Kind::Material};
   return std::nullopt;
+}
+
+Kind extensionKind(std::string_view name, Kind owner) {
+  if (owner == Kind::Material && name.rfind("KHR_materials_", 0) == 0)
+    return Kind::MaterialExtension;
+  return Kind::Other;
 }
 
 bool isAccessorType(const std::string& type) {

@@ -32,7 +32,8 @@ enum class Kind {
   Texture,
   Buffer,
   BufferView,
-  IndexMap,  // attributes and morph targets: every member an accessor index
+  IndexMap,           // attributes and morph targets: every member an accessor index
+  MaterialExtension,  // a KHR_materials_* object on a material: its "...Texture" are textureInfos
   Other,
 };
 
@@ -46,6 +47,8 @@ Kind elementKind(Kind owner, std::string_view key);
 // extension object elsewhere is the validator's UNEXPECTED_EXTENSION_OBJECT. Nothing for an
 // extension Facet does not know.
 std::optional<std::vector<Kind>> extensionPlaces(std::string_view name);
+// The kind of the object of extension `name` itself, where it is in its place on `owner`.
+Kind extensionKind(std::string_view name, Kind owner);
 
 // The accessor types glTF defines.
 bool isAccessorType(const std::string& type);

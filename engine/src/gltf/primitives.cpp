@@ -82,9 +82,12 @@ std::unique_ptr<ConvertedPrimitive> PrimitiveConverter::convert(int meshIndex, s
          "are drawn");
   }
   if (!prim.targets.empty()) warn(prefix + ": morph targets are ignored");
+  // glTF allows a primitive without POSITION (the validator warns): it has nothing to draw.
   const auto position = prim.attributes.find("POSITION");
-  if (position == prim.attributes.end())
-    fail(at(prefix, "attributes.POSITION"), "(missing)", "a primitive needs positions");
+  if (position == prim.attributes.end()) {
+    warn(at(prefix, "attributes.POSITION") + " = (missing): skipped: no vertices to draw");
+    return result;
+  }
   Mesh source;
   source.positions = accessors_.readVectors<3>(position->second, at(prefix, "attributes.POSITION"),
                                                kPositionRule, 0, "positions");
@@ -139,9 +142,14 @@ std::unique_ptr<ConvertedPrimitive> PrimitiveConverter::convert(int meshIndex, s
   }
   std::vector<std::uint32_t> triangles;
   if (mode == TINYGLTF_MODE_TRIANGLES) {
-    if (order.size() % 3 != 0)
-      fail(prefix, std::to_string(order.size()) + " vertices",
-           "a triangle list needs a multiple of 3");
+    // The validator only warns (MESH_PRIMITIVE_INCOMPATIBLE_MODE): the whole triangles are
+    // drawn.
+    if (const std::size_t left = order.size() % 3; left != 0) {
+      warn(prefix + ": " + std::to_string(order.size()) +
+           " vertices in a triangle list, not a multiple of 3: the last " + std::to_string(left) +
+           " ignored");
+      order.resize(order.size() - left);
+    }
     triangles = std::move(order);
   } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
     for (std::size_t i = 0; i + 2 < order.size(); ++i) {

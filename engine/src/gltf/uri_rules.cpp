@@ -56,8 +56,26 @@ std::optional<std::string> uriProblem(const std::string& decoded, bool allowPare
   if (decoded[0] == '/') {
     return "absolute paths are not allowed: a URI is relative to the glTF file's folder";
   }
+  if (auto problem = uriSchemeProblem(decoded)) return problem;
+  if (!allowParent) {
+    std::size_t start = 0;
+    while (start <= decoded.size()) {
+      std::size_t end = decoded.find('/', start);
+      if (end == std::string::npos) end = decoded.size();
+      if (decoded.compare(start, end - start, "..") == 0 && end - start == 2) {
+        return "\"..\" is not allowed: files must lie inside the model's folder (or an allowed "
+               "root)";
+      }
+      start = end + 1;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> uriSchemeProblem(const std::string& decoded) {
   // A scheme: a letter, then letters, digits, '+', '-' or '.', then ':' (this also catches
   // drive letters such as "C:").
+  if (decoded.empty()) return std::nullopt;
   if (std::isalpha(static_cast<unsigned char>(decoded[0]))) {
     std::size_t i = 1;
     while (i < decoded.size() && (std::isalnum(static_cast<unsigned char>(decoded[i])) ||
@@ -71,18 +89,6 @@ std::optional<std::string> uriProblem(const std::string& decoded, bool allowPare
       }
       return "URI schemes (" + decoded.substr(0, i + 1) +
              ") are not followed: only relative file paths and base64 data URIs are read";
-    }
-  }
-  if (!allowParent) {
-    std::size_t start = 0;
-    while (start <= decoded.size()) {
-      std::size_t end = decoded.find('/', start);
-      if (end == std::string::npos) end = decoded.size();
-      if (decoded.compare(start, end - start, "..") == 0 && end - start == 2) {
-        return "\"..\" is not allowed: files must lie inside the model's folder (or an allowed "
-               "root)";
-      }
-      start = end + 1;
     }
   }
   return std::nullopt;

@@ -20,4 +20,8 @@ bool isEmbeddedBufferUri(const std::string& uri);
 // is checked against the allowed roots instead).
 std::optional<std::string> uriProblem(const std::string& decoded, bool allowParent);
 
+// The scheme part of uriProblem alone: a scheme (a letter, then letters, digits, '+', '-' or
+// '.', then ':'), which Facet never follows, or a data URI of a kind a buffer cannot be.
+std::optional<std::string> uriSchemeProblem(const std::string& decoded);
+
 }  // namespace facet::gltf

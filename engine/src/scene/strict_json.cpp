@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <string_view>
+#include <type_traits>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -113,8 +114,14 @@ class StrictDocument {
 
   // A syntax error, or a number too large for a double: thrown as nlohmann's DOM parser does,
   // and turned into an InputError naming the line by parseStrictJson.
+  // For parseJsonDocument, a number too large for a double names the value's path.
   template <class Exception>
-  bool parse_error(std::size_t, const std::string&, const Exception& error) {
+  bool parse_error(std::size_t position, const std::string& token, const Exception& error) {
+    if constexpr (std::is_same_v<Exception, Json::out_of_range>) {
+      if (depthToCaller_)
+        throw JsonNumberTooLarge(childPath(false), token,
+                                 position >= token.size() ? position - token.size() : 0);
+    }
     throw error;
   }
 
@@ -245,6 +252,12 @@ JsonTooDeep::JsonTooDeep(std::size_t depth, std::size_t limit)
                          std::to_string(limit) + " levels"),
       depth_(depth),
       limit_(limit) {}
+
+JsonNumberTooLarge::JsonNumberTooLarge(std::string path, std::string token, std::size_t byte)
+    : std::runtime_error("number too large for a double: " + token),
+      path_(std::move(path)),
+      token_(std::move(token)),
+      byte_(byte) {}
 
 Json parseJsonDocument(std::string_view text, const std::string& source, std::size_t maxDepth,
                        std::size_t* valuesRead) {
