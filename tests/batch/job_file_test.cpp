@@ -198,6 +198,49 @@ TEST(JobFile, ErrorsNameTheFileTheJobAndTheField) {
   EXPECT_EQ(errorOf("[]"), "jobs.json: jobs = []: the file lists no jobs");
 }
 
+// Camera fields layered from several places (defaults, the job, a sweep value) are each named
+// where they were written, also by the checks of the camera as a whole.
+TEST(JobFile, OverrideErrorsNameTheFieldWhereItWasWritten) {
+  EXPECT_EQ(errorOf(R"({"defaults": {"camera": {"far": 0.05}},
+    "jobs": [{"scene": "@default", "output": "a.png", "camera": {"near": 0.5}}]})"),
+            "jobs.json: defaults.camera.far = 0.05: must be finite and greater than near (0.5)");
+  EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "{n}.png",
+    "sweep": {"camera": [{"fov_y": 30}, {"fov_y": 200}]}}])"),
+            "jobs.json: jobs[0].sweep.camera[1].fov_y = 200: must be in (0, 180) degrees");
+  EXPECT_EQ(errorOf(R"({"defaults": {"camera": {"fovy": 30}},
+    "jobs": [{"scene": "@default", "output": "a.png"}]})"),
+            "jobs.json: defaults.camera.fovy = 30: unknown field (allowed here: position, target, "
+            "up, projection, fov_y, ortho_height, near, far)");
+  EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "a.png", "camera": {"near": "0.1"}}])"),
+            "jobs.json: jobs[0].camera.near = \"0.1\": expected a number");
+  EXPECT_EQ(errorOf(R"([{"scene": "@default", "output": "a.png",
+    "lights": [{"type": "point"}, {"type": "spot", "position": [0, 1, 0]}]}])"),
+            "jobs.json: jobs[0].lights[1].spot_cutoff = (missing): a spot light needs the "
+            "half-angle of its cone, in [0, 90] degrees");
+  EXPECT_EQ(errorOf(R"([{"scene": "lecture_sphere.json", "output": "a.png",
+    "lights": [{"attach": {"node": 3}}]}])"),
+            "jobs.json: jobs[0].lights[0].attach.node = 3: object index out of range (1 objects)");
+  EXPECT_EQ(
+      errorOf(R"([{"scene": "@default", "output": "{n}.png",
+    "sweep": {"lights": [[], {"type": "point"}]}}])"),
+      "jobs.json: jobs[0].sweep.lights[1] = {\"type\":\"point\"}: expected a JSON array [...]");
+}
+
+// A sweep over other fields repeats the same written lights: they are read once per scene.
+TEST(JobFile, TheSameLightsOfTheSameSceneAreSharedAcrossJobs) {
+  const JobList list = parse(R"([{"scene": "lecture_sphere.json", "output": "{method}.png",
+    "lights": [{"type": "point", "position": [0, 2, 0]}],
+    "sweep": {"method": ["flat", "gouraud", "phong"]}},
+    {"scene": "@default", "output": "d.png", "lights": [{"type": "point", "position": [0, 2, 0]}]}])");
+  ASSERT_EQ(list.jobs.size(), 4u);
+  ASSERT_TRUE(list.jobs[0].lights);
+  EXPECT_EQ(list.jobs[0].lights, list.jobs[1].lights);
+  EXPECT_EQ(list.jobs[0].lights, list.jobs[2].lights);
+  ASSERT_TRUE(list.jobs[3].lights);
+  EXPECT_NE(list.jobs[0].lights, list.jobs[3].lights);  // another scene, another reading
+  EXPECT_EQ(list.jobs[3].lights->at(0).position, glm::vec4(0, 2, 0, 1));
+}
+
 TEST(JobFile, DuplicateOutputsAcrossJobsAreAnError) {
   // ".." is refused under the output folder by default; allowed, it is normalised first.
   JobFileOptions outside{kOut};

@@ -1,7 +1,9 @@
+// SPDX-License-Identifier: MIT
 // The job file reader (format: docs/BATCH.md). Strict like the scene loader: unknown fields,
 // duplicate keys, wrong types and bad values are errors naming the job file, the job and the
-// field. Camera and light overrides are read by the scene loader itself (as the "camera" and
-// "lights" of a small scene), so that they follow exactly the rules of a scene file.
+// field. The field readers are the scene file's own (io/json_fields.hpp), and camera and light
+// overrides are read by the scene file's camera and light readers, each field at the path where
+// it was written, so that they follow exactly the rules of a scene file.
 #include "batch/job.hpp"
 
 #include <algorithm>
@@ -24,6 +26,7 @@
 #include "facet/scene_loader.hpp"
 #include "facet/strict_json.hpp"
 #include "gltf/uri_rules.hpp"
+#include "io/json_fields.hpp"
 
 namespace facet::batch {
 
@@ -50,8 +53,11 @@ Scene composeScene(const Job& job) {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
-using Words = std::vector<std::string_view>;
+using io::contains;
+using io::Json;
+using io::listWords;
+using io::Words;
+using Origin = io::Member;
 
 constexpr std::uintmax_t kMaxJobFileBytes = 64u << 20;
 constexpr int kMaxImageSide =
@@ -66,31 +72,17 @@ const Words kSweepKeys = {"scene",  "method", "size",      "format",     "sample
 const Words kTurntableKeys = {"views", "degrees", "start", "axis"};
 const Words kTopKeys = {"defaults", "jobs"};
 
-bool contains(const Words& words, std::string_view word) {
-  return std::find(words.begin(), words.end(), word) != words.end();
-}
-
-std::string listWords(const Words& words) {
-  std::string text;
-  for (std::string_view word : words) text += (text.empty() ? "" : ", ") + std::string(word);
-  return text;
-}
-
 Json parseJson(const std::string& text, const std::string& source, const std::string& prefix,
                std::size_t firstLine, JobFileWork* work) {
   return parseStrictJson(text, source,
                          {prefix, "jobs", firstLine, work ? &work->jsonValues : nullptr});
 }
 
-// A job field as written, and where: layers (defaults, the job, a sweep value) replace each
-// other field by field, and camera fields one by one.
-struct Origin {
-  const Json* value = nullptr;
-  std::string path;
-};
+// Each job field as written, and where (an Origin): layers (defaults, the job, a sweep value)
+// replace each other field by field, and camera fields one by one.
 struct Fields {
-  std::map<std::string, Origin, std::less<>> plain;
-  std::map<std::string, Origin, std::less<>> camera;
+  io::Members plain;
+  io::Members camera;
   std::string cameraPath;  // the innermost camera object given
 };
 
@@ -99,23 +91,10 @@ struct SweepDimension {
   std::vector<Origin> values;
 };
 
-Json cameraJson(const Camera& c) {
-  auto vec = [](const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); };
-  return Json{{"position", vec(c.position)},
-              {"target", vec(c.target)},
-              {"up", vec(c.up)},
-              {"projection",
-               c.projection == Camera::Projection::Perspective ? "perspective" : "orthographic"},
-              {"fov_y", c.fovYDegrees},
-              {"ortho_height", c.orthoHeight},
-              {"near", c.nearPlane},
-              {"far", c.farPlane}};
-}
-
-class Reader {
+class Reader : private io::JsonFields {
  public:
   Reader(std::string source, std::filesystem::path baseDir, const JobFileOptions& options)
-      : source_(std::move(source)), baseDir_(std::move(baseDir)), options_(options) {
+      : io::JsonFields(std::move(source)), baseDir_(std::move(baseDir)), options_(options) {
     outputDir_ = options_.outputDir.empty() ? std::filesystem::current_path()
                                             : std::filesystem::absolute(options_.outputDir);
     outputDir_ = outputDir_.lexically_normal();
@@ -133,7 +112,7 @@ class Reader {
   }
 
   JobList readJson(const std::string& text) {
-    const Json root = parseJson(text, source_, "", 1, options_.work);
+    const Json root = parseJson(text, source(), "", 1, options_.work);
     Fields defaults;
     const Json* jobs = &root;
     if (root.is_object()) {
@@ -145,7 +124,7 @@ class Reader {
       }
       const auto it = root.find("jobs");
       if (it == root.end())
-        throw InputError(source_, "jobs", "(missing)",
+        throw InputError(source(), "jobs", "(missing)",
                          "a job file is an array of jobs, or an object with \"jobs\": [...]");
       jobs = &*it;
     }
@@ -174,7 +153,7 @@ class Reader {
       const std::string line = text.substr(begin, end - begin);
       if (line.find_first_not_of(" \t\r") != std::string::npos) {
         const std::string prefix = "line " + std::to_string(number) + ":";
-        documents.push_back(parseJson(line, source_, prefix, number, options_.work));
+        documents.push_back(parseJson(line, source(), prefix, number, options_.work));
         lines.emplace_back(documents.size() - 1, number);
       }
       if (end == text.size()) break;
@@ -193,62 +172,29 @@ class Reader {
   }
 
  private:
-  // ---- JSON reading ----------------------------------------------------------------------
-
-  [[noreturn]] void fail(const std::string& field, const Json& value,
-                         const std::string& why) const {
-    throw InputError(source_, field, quotedJson(value), why);
-  }
-
-  void requireObject(const Json& value, const std::string& field) const {
-    if (!value.is_object()) fail(field, value, "expected a JSON object {...}");
-  }
+  // ---- JSON reading (io::JsonFields, for fields at their Origin) ----------------------------
 
   void checkKeys(const Json& object, const std::string& prefix, const Words& allowed,
                  std::string_view forbidden) const {
-    for (const auto& [key, value] : object.items()) {
-      if (!forbidden.empty() && key == forbidden)
-        fail(jsonMember(prefix, key), value, "not allowed here (a sweep belongs to a job)");
-      if (!contains(allowed, key))
-        fail(jsonMember(prefix, key), value,
-             "unknown field (allowed here: " + listWords(allowed) + ")");
+    if (!forbidden.empty()) {
+      if (const auto it = object.find(forbidden); it != object.end())
+        fail(jsonMember(prefix, forbidden), *it, "not allowed here (a sweep belongs to a job)");
     }
+    io::JsonFields::checkKeys(object, prefix, allowed);
   }
 
   int integer(const Origin& o, int low, int high) const {
-    const Json& v = *o.value;
-    if (!v.is_number_integer()) fail(o.path, v, "expected an integer");
-    const bool inRange = v.is_number_unsigned()
-                             ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(high) &&
-                                   static_cast<std::int64_t>(v.get<std::uint64_t>()) >= low
-                             : v.get<std::int64_t>() >= low && v.get<std::int64_t>() <= high;
-    if (!inRange)
-      fail(o.path, v, "must be in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
-    return static_cast<int>(v.get<std::int64_t>());
-  }
-
-  double number(const Json& v, const std::string& path) const {
-    if (!v.is_number()) fail(path, v, "expected a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(path, v, "must be a finite number");
-    return x;
+    return integerIn(*o.value, o.path, low, high);
   }
 
   const std::string& string(const Origin& o) const {
-    if (!o.value->is_string()) fail(o.path, *o.value, "expected a string");
-    return o.value->get_ref<const std::string&>();
+    return io::JsonFields::string(*o.value, o.path);
   }
 
   template <class Enum>
   Enum keyword(const Origin& o,
                std::initializer_list<std::pair<std::string_view, Enum>> choices) const {
-    std::string names;
-    for (const auto& [name, e] : choices) names += (names.empty() ? "" : ", ") + std::string(name);
-    if (o.value->is_string()) {
-      for (const auto& [name, e] : choices)
-        if (o.value->get_ref<const std::string&>() == name) return e;
-    }
-    fail(o.path, *o.value, "expected one of: " + names);
+    return io::JsonFields::keyword<Enum>(*o.value, o.path, choices);
   }
 
   // ---- Counting before expanding ----------------------------------------------------------
@@ -290,7 +236,7 @@ class Reader {
       if (options_.work) ++options_.work->entriesCounted;
       const std::uint64_t images = imagesOf(*value, defaultTurntable);
       if (images > kMaxJobs || total + images > kMaxJobs)
-        throw InputError(source_, name,
+        throw InputError(source(), name,
                          "(" + std::to_string(total) + " images before it, " +
                              (images > kMaxJobs ? "more than " + std::to_string(kMaxJobs)
                                                 : std::to_string(images)) +
@@ -385,6 +331,7 @@ class Reader {
   }
 
   struct LoadedScene {
+    std::size_t id = 0;  // in the order first loaded: what caches of per-scene work are keyed by
     std::shared_ptr<const Scene> scene;
     std::string stem;
     // A glTF model rendered directly: its colours are linear, so 8-bit outputs default to sRGB.
@@ -403,6 +350,7 @@ class Reader {
     }
     if (const auto it = scenes_.find(key); it != scenes_.end()) return it->second;
     LoadedScene loaded;
+    loaded.id = scenes_.size();
     try {
       if (name == kDefaultSceneName) {
         loaded.scene = std::make_shared<const Scene>(defaultScene());
@@ -471,52 +419,22 @@ class Reader {
     return true;
   }
 
-  Camera camera(const Fields& f, const Scene& base, const std::string& prefix) {
+  Camera camera(const Fields& f, const Scene& base, const std::string& prefix) const {
     if (f.camera.empty()) return base.camera;
-    Json merged = cameraJson(base.camera);
-    for (const auto& [key, origin] : f.camera) merged[key] = *origin.value;
-    const std::string text = Json{{"camera", merged}}.dump();
-    const std::string cacheKey = std::to_string(reinterpret_cast<std::uintptr_t>(&base)) + text;
-    if (const auto it = cameras_.find(cacheKey); it != cameras_.end()) return it->second;
-    try {
-      const Camera c = parseScene(text, "<job>").camera;
-      return cameras_.emplace(cacheKey, c).first->second;
-    } catch (const InputError& e) {
-      // "camera.near" -> the path where "near" was written (or the job's camera).
-      std::string field = e.field();
-      std::string path = f.cameraPath.empty() ? jsonMember(prefix, "camera") : f.cameraPath;
-      if (field.rfind("camera.", 0) == 0) {
-        const std::string rest = field.substr(7);
-        const std::string key = rest.substr(0, rest.find_first_of(".["));
-        const auto it = f.camera.find(key);
-        path = it != f.camera.end() ? it->second.path + rest.substr(key.size())
-                                    : jsonMember(path, rest);
-      }
-      throw InputError(source_, path, e.value(), e.why());
-    }
+    return io::readCamera(*this, f.camera,
+                          f.cameraPath.empty() ? jsonMember(prefix, "camera") : f.cameraPath,
+                          base.camera);
   }
 
-  std::shared_ptr<const std::vector<Light>> lights(const Fields& f, const Scene& base) {
+  // Read once per scene and written value: a sweep or turntable repeats the same lights.
+  std::shared_ptr<const std::vector<Light>> lights(const Fields& f, const LoadedScene& loaded) {
     const Origin* o = find(f, "lights");
     if (!o) return nullptr;
-    // The scene's objects, as stand-ins that lights may attach to by name or index.
-    Json objects = Json::array();
-    for (const Object& object : base.objects) {
-      Json stub{{"shape", "cube"}};
-      if (!object.name.empty()) stub["name"] = object.name;
-      objects.push_back(std::move(stub));
-    }
-    const std::string text = Json{{"objects", objects}, {"lights", *o->value}}.dump();
-    const std::string cacheKey = std::to_string(reinterpret_cast<std::uintptr_t>(&base)) + text;
-    if (const auto it = lights_.find(cacheKey); it != lights_.end()) return it->second;
-    try {
-      auto parsed = std::make_shared<const std::vector<Light>>(parseScene(text, "<job>").lights);
-      return lights_.emplace(cacheKey, parsed).first->second;
-    } catch (const InputError& e) {
-      const std::string& field = e.field();
-      const std::string path = field.rfind("lights", 0) == 0 ? o->path + field.substr(6) : o->path;
-      throw InputError(source_, path, e.value(), e.why());
-    }
+    const auto key = std::make_pair(loaded.id, o->value);
+    if (const auto it = lights_.find(key); it != lights_.end()) return it->second;
+    auto read = std::make_shared<const std::vector<Light>>(
+        io::readLights(source(), *o->value, o->path, *loaded.scene));
+    return lights_.emplace(key, std::move(read)).first->second;
   }
 
   struct Turntable {
@@ -534,7 +452,7 @@ class Reader {
     checkKeys(*o->value, o->path, kTurntableKeys, "");
     const auto views = o->value->find("views");
     if (views == o->value->end())
-      throw InputError(source_, jsonMember(o->path, "views"), "(missing)",
+      throw InputError(source(), jsonMember(o->path, "views"), "(missing)",
                        "a turntable needs the number of views");
     t.views = integer({&*views, jsonMember(o->path, "views")}, 1, static_cast<int>(kMaxJobs));
     if (const auto it = o->value->find("degrees"); it != o->value->end())
@@ -585,13 +503,13 @@ class Reader {
               std::size_t combinations, std::size_t& n) {
     const Origin* sceneField = find(f, "scene");
     if (!sceneField)
-      throw InputError(source_, jsonMember(prefix, "scene"), "(missing)",
+      throw InputError(source(), jsonMember(prefix, "scene"), "(missing)",
                        "every job needs a scene: a scene file (relative to the job file) or "
                        "\"@default\"");
     const LoadedScene& loaded = scene(*sceneField);
     const Origin* outputField = find(f, "output");
     if (!outputField)
-      throw InputError(source_, jsonMember(prefix, "output"), "(missing)",
+      throw InputError(source(), jsonMember(prefix, "output"), "(missing)",
                        "every job needs an output path, e.g. \"out/{scene}_{index:04}.png\"");
     const std::string& pattern = string(*outputField);
     try {
@@ -645,13 +563,13 @@ class Reader {
     if (const Origin* o = find(f, "jpeg_quality")) encoding.jpegQuality = integer(*o, 1, 100);
 
     const Camera base = camera(f, *loaded.scene, prefix);
-    job.lights = lights(f, *loaded.scene);
+    job.lights = lights(f, loaded);
     const Turntable spin = turntable(f);
     const glm::dvec3 axis = spin.axis.value_or(glm::dvec3(base.up));
     const std::size_t perEntry = checkedProduct(combinations, static_cast<std::size_t>(spin.views),
                                                 jsonMember(prefix, "turntable"), Json());
     if (jobs_.size() + static_cast<std::size_t>(spin.views) > kMaxJobs)
-      throw InputError(source_, name, "(" + std::to_string(jobs_.size()) + " images before it)",
+      throw InputError(source(), name, "(" + std::to_string(jobs_.size()) + " images before it)",
                        "the file makes more than " + std::to_string(kMaxJobs) + " images");
 
     TemplateValues values;
@@ -734,7 +652,7 @@ class Reader {
         imageMemoryBytes(settings.width, settings.height, settings.format, settings.samples);
     if (image + loaded.meshBytes > kImageMemoryBudget) {
       const Origin* size = find(f, "size");
-      throw InputError(source_, size ? size->path : jsonMember(prefix, "size"),
+      throw InputError(source(), size ? size->path : jsonMember(prefix, "size"),
                        std::to_string(settings.width) + "x" + std::to_string(settings.height),
                        "needs about " + mebibytes(image + loaded.meshBytes) + " (" +
                            mebibytes(image) + " for the " + toString(settings.format) + " image, " +
@@ -822,14 +740,14 @@ class Reader {
   }
 
   JobList finish() {
-    if (jobs_.empty()) throw InputError(source_, "jobs", "[]", "the file lists no jobs");
+    if (jobs_.empty()) throw InputError(source(), "jobs", "[]", "the file lists no jobs");
     // Memory: every scene stays loaded for the run, and framesInFlight images are in flight.
     std::uint64_t scenes = 0;
     for (const auto& [key, loaded] : scenes_) scenes += loaded.meshBytes;
     const std::uint64_t frames =
         largestImage_ * static_cast<std::uint64_t>(std::max(1, options_.framesInFlight));
     if (scenes + frames > kRunMemoryBudget)
-      throw InputError(source_, "jobs", std::to_string(scenes_.size()) + " scenes",
+      throw InputError(source(), "jobs", std::to_string(scenes_.size()) + " scenes",
                        "the run needs about " + mebibytes(scenes + frames) + " (" +
                            mebibytes(scenes) + " for the scenes' meshes, " + mebibytes(frames) +
                            " for " + std::to_string(std::max(1, options_.framesInFlight)) +
@@ -837,12 +755,11 @@ class Reader {
                            mebibytes(kRunMemoryBudget) +
                            " (docs/LIMITS.md; split the file, or use fewer frames in flight)");
     JobList list;
-    list.source = source_;
+    list.source = source();
     list.jobs = std::move(jobs_);
     return list;
   }
 
-  std::string source_;
   std::filesystem::path baseDir_;
   JobFileOptions options_;
   std::filesystem::path outputDir_;
@@ -850,8 +767,7 @@ class Reader {
   std::vector<std::filesystem::path> sceneRoots_;  // canonical: the job file's folder, the others
   std::unordered_map<std::string, std::filesystem::path> realFolders_;
   std::map<std::string, LoadedScene> scenes_;
-  std::unordered_map<std::string, Camera> cameras_;
-  std::unordered_map<std::string, std::shared_ptr<const std::vector<Light>>> lights_;
+  std::map<std::pair<std::size_t, const Json*>, std::shared_ptr<const std::vector<Light>>> lights_;
   std::unordered_map<std::string, std::size_t> outputs_;
   std::vector<Job> jobs_;
   std::uint64_t largestImage_ = 0;  // bytes (facet/limits.hpp)

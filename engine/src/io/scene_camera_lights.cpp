@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "facet/limits.hpp"
 #include "io/scene_reader.hpp"
 #include "scene_rules/scene_checks.hpp"
 
@@ -16,28 +17,76 @@ const Words kLightKeys = {"type",           "position",    "direction",    "atta
 
 Camera SceneReader::camera(const Json& value, const std::string& prefix) const {
   requireObject(value, prefix);
-  checkKeys(value, prefix, kCameraKeys);
-  Camera c;
-  if (const Json* v = find(value, "position"))
-    c.position = vec3(*v, jsonMember(prefix, "position"));
-  if (const Json* v = find(value, "target")) c.target = vec3(*v, jsonMember(prefix, "target"));
-  if (const Json* v = find(value, "up")) c.up = vec3(*v, jsonMember(prefix, "up"));
-  if (const Json* v = find(value, "projection")) {
-    c.projection =
-        keyword<Camera::Projection>(*v, jsonMember(prefix, "projection"),
-                                    {{"perspective", Camera::Projection::Perspective},
-                                     {"orthographic", Camera::Projection::Orthographic}});
+  checkKeys(value, prefix, kCameraKeys);  // in the order written
+  return readCamera(*this, membersOf(value, prefix), prefix);
+}
+
+Camera readCamera(const JsonFields& fields, const Members& members, const std::string& prefix,
+                  const Camera& start) {
+  fields.checkKeys(members, kCameraKeys);
+  Camera c = start;
+  // In a fixed order, so that of two bad fields the same one is reported whatever the layering.
+  for (std::string_view key : kCameraKeys) {
+    const auto it = members.find(key);
+    if (it == members.end()) continue;
+    const Json& v = *it->second.value;
+    const std::string& field = it->second.path;
+    if (key == "position") {
+      c.position = fields.vec3(v, field);
+    } else if (key == "target") {
+      c.target = fields.vec3(v, field);
+    } else if (key == "up") {
+      c.up = fields.vec3(v, field);
+    } else if (key == "projection") {
+      c.projection =
+          fields.keyword<Camera::Projection>(v, field,
+                                             {{"perspective", Camera::Projection::Perspective},
+                                              {"orthographic", Camera::Projection::Orthographic}});
+    } else if (key == "fov_y") {
+      c.fovYDegrees = fields.floatNumber(v, field);
+    } else if (key == "ortho_height") {
+      c.orthoHeight = fields.floatNumber(v, field);
+    } else if (key == "near") {
+      c.nearPlane = fields.floatNumber(v, field);
+    } else {
+      c.farPlane = fields.floatNumber(v, field);
+    }
   }
-  if (const Json* v = find(value, "fov_y"))
-    c.fovYDegrees = floatNumber(*v, jsonMember(prefix, "fov_y"));
-  if (const Json* v = find(value, "ortho_height")) {
-    c.orthoHeight = floatNumber(*v, jsonMember(prefix, "ortho_height"));
-  }
-  if (const Json* v = find(value, "near"))
-    c.nearPlane = floatNumber(*v, jsonMember(prefix, "near"));
-  if (const Json* v = find(value, "far")) c.farPlane = floatNumber(*v, jsonMember(prefix, "far"));
-  detail::checkCamera(c, source_, prefix);
+  // Each field named where it was written; a field not given, as a field of the camera.
+  detail::checkCamera(c, fields.source(), [&](std::string_view key) {
+    const auto it = members.find(key);
+    return it != members.end() ? it->second.path : jsonMember(prefix, key);
+  });
   return c;
+}
+
+std::vector<Light> SceneReader::lights(const Json& value, const std::string& field,
+                                       const std::vector<Object>& objects) {
+  requireArray(value, field);
+  if (value.size() > static_cast<std::size_t>(kMaxLights)) {
+    fail(field, value,
+         std::to_string(value.size()) + " lights; at most " + std::to_string(kMaxLights) +
+             " are supported");
+  }
+  std::vector<Light> result;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    result.push_back(light(value[i], jsonElement(field, i), objects));
+  }
+  return result;
+}
+
+std::vector<Light> SceneReader::lightOverrides(const Json& value, const std::string& field,
+                                               const Scene& scene) {
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const std::string& name = scene.objects[i].name;
+    if (!name.empty() && !objectIndices_.emplace(name, i).second) ambiguousNames_.insert(name);
+  }
+  return lights(value, field, scene.objects);
+}
+
+std::vector<Light> readLights(const std::string& source, const Json& value,
+                              const std::string& field, const Scene& scene) {
+  return SceneReader(source).lightOverrides(value, field, scene);
 }
 
 // Which of point / directional / spot a light is: "type", or inferred from the fields given.
@@ -126,7 +175,7 @@ Light SceneReader::light(const Json& value, const std::string& prefix,
   if (type == LightType::Spot) {
     const Json* cutoff = find(value, "spot_cutoff");
     if (!cutoff) {
-      throw InputError(source_, jsonMember(prefix, "spot_cutoff"), "(missing)",
+      throw InputError(source(), jsonMember(prefix, "spot_cutoff"), "(missing)",
                        "a spot light needs the half-angle of its cone, in [0, 90] degrees");
     }
     const std::string field = jsonMember(prefix, "spot_cutoff");
@@ -148,7 +197,7 @@ Light SceneReader::light(const Json& value, const std::string& prefix,
   }
 
   if (const Json* v = find(value, "attach")) attach(*v, jsonMember(prefix, "attach"), objects, l);
-  detail::checkLight(l, objects.size(), source_, prefix);
+  detail::checkLight(l, objects.size(), source(), prefix);
   return l;
 }
 
@@ -170,6 +219,9 @@ void SceneReader::attach(const Json& value, const std::string& field,
     const std::string nodeField = field + ".node";
     l.attachment = LightAttachment::Node;
     if (node.is_string()) {
+      if (ambiguousNames_.count(node.get_ref<const std::string&>())) {
+        fail(nodeField, node, "more than one object has this name; attach by index instead");
+      }
       const auto it = objectIndices_.find(node.get_ref<const std::string&>());
       if (it == objectIndices_.end()) {
         attachToModelNode(node, nodeField, l);

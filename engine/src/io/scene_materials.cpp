@@ -33,7 +33,7 @@ Material SceneReader::material(const Json& value, const std::string& prefix) con
     if (alpha < 0.0f || alpha > 1.0f) fail(field, *v, "must be in [0, 1]");
     m.diffuse.a = alpha;
   }
-  detail::checkMaterial(m, source_, prefix);
+  detail::checkMaterial(m, source(), prefix);
   return m;
 }
 

@@ -74,7 +74,7 @@ void SceneReader::model(const Json& value, const std::string& prefix, Scene& sce
   checkKeys(value, prefix, kModelKeys);
   const Json* file = find(value, "file");
   if (!file) {
-    throw InputError(source_, jsonMember(prefix, "file"), "(missing)",
+    throw InputError(source(), jsonMember(prefix, "file"), "(missing)",
                      "a model needs its glTF file, relative to the scene file");
   }
   const std::filesystem::path path = modelPath(*file, jsonMember(prefix, "file"));
@@ -155,7 +155,7 @@ void SceneReader::model(const Json& value, const std::string& prefix, Scene& sce
   for (std::size_t i = 0; i < loaded.scene.objects.size(); ++i) {
     Object object = std::move(loaded.scene.objects[i]);
     object.model = glm::mat4(place * glm::dmat4(object.model));
-    detail::checkModelMatrix(object.model, source_, jsonMember(prefix, "matrix"));
+    detail::checkModelMatrix(object.model, source(), jsonMember(prefix, "matrix"));
     const int gltfMaterial = loaded.objectMaterials[i];
     if (gltfMaterial >= 0) {
       const auto it = overrides.find(loaded.materialNames[static_cast<std::size_t>(gltfMaterial)]);

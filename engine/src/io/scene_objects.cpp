@@ -82,7 +82,7 @@ Shape SceneReader::shape(const Json& value, const std::string& prefix) const {
     else if (key == "level")
       s.level = integer(v, field);
   }
-  detail::checkShape(s, source_, prefix);
+  detail::checkShape(s, source(), prefix);
   return s;
 }
 
@@ -99,7 +99,7 @@ glm::mat4 SceneReader::transform(const Json& value, const std::string& prefix) c
     const std::vector<float> m =
         numbers(*matrix, field, {16}, "16 numbers, column by column (column-major)");
     const glm::mat4 model = glm::make_mat4(m.data());
-    detail::checkModelMatrix(model, source_, field);
+    detail::checkModelMatrix(model, source(), field);
     return model;
   }
   glm::dvec3 t(0.0), r(0.0), s(1.0);
@@ -128,7 +128,7 @@ glm::mat4 SceneReader::transform(const Json& value, const std::string& prefix) c
   model = glm::rotate(model, glm::radians(r.x), glm::dvec3(1.0, 0.0, 0.0));
   model = glm::scale(model, s);
   const glm::mat4 result(model);
-  detail::checkModelMatrix(result, source_, jsonMember(prefix, scale ? "scale" : "rotate"));
+  detail::checkModelMatrix(result, source(), jsonMember(prefix, scale ? "scale" : "rotate"));
   return result;
 }
 
@@ -183,7 +183,7 @@ void SceneReader::buildMeshes(std::vector<Object>& objects) {
     if (!added) continue;
     const std::uint64_t bytes = shapeMemoryBytes(objects[i].shape);
     if (meshBytes_ + bytes > kImageMemoryBudget) {
-      throw InputError(source_, jsonMember(jsonElement("objects", i), "shape"),
+      throw InputError(source(), jsonMember(jsonElement("objects", i), "shape"),
                        toString(objects[i].shape.kind),
                        "its mesh needs about " + mebibytes(bytes) +
                            ", and the scene's meshes before it " + mebibytes(meshBytes_) +

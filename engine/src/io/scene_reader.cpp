@@ -12,19 +12,6 @@ const Words kSceneKeys = {"method", "background", "ambient", "camera",        "m
 
 }  // namespace
 
-std::string listWords(const Words& words) {
-  std::string text;
-  for (std::string_view word : words) {
-    if (!text.empty()) text += ", ";
-    text += word;
-  }
-  return text;
-}
-
-bool contains(const Words& words, std::string_view word) {
-  return std::find(words.begin(), words.end(), word) != words.end();
-}
-
 Scene SceneReader::read(const Json& root) {
   if (!root.is_object()) {
     fail("(document)", root, "a scene file is one JSON object: {\"objects\": [...], ...}");
@@ -58,18 +45,8 @@ Scene SceneReader::read(const Json& root) {
     requireArray(*v, "models");
     for (std::size_t i = 0; i < v->size(); ++i) model((*v)[i], jsonElement("models", i), scene);
   }
-  if (const Json* v = find(root, "lights")) {
-    requireArray(*v, "lights");
-    if (v->size() > static_cast<std::size_t>(kMaxLights)) {
-      fail("lights", *v,
-           std::to_string(v->size()) + " lights; at most " + std::to_string(kMaxLights) +
-               " are supported");
-    }
-    for (std::size_t i = 0; i < v->size(); ++i) {
-      scene.lights.push_back(light((*v)[i], jsonElement("lights", i), scene.objects));
-    }
-  }
-  validateScene(scene, source_);
+  if (const Json* v = find(root, "lights")) scene.lights = lights(*v, "lights", scene.objects);
+  validateScene(scene, source());
   return scene;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/mesh_validator.hpp"
 
+#include "scene_rules/scene_checks.hpp"
+
 namespace facet::render {
 
 bool MeshValidator::validated(const Mesh* mesh) const {
@@ -11,18 +13,7 @@ bool MeshValidator::validated(const Mesh* mesh) const {
 void MeshValidator::validate(const Scene& scene, const std::string& source) {
   std::size_t known = 0;
   for (const Object& object : scene.objects) known += validated(object.mesh.get()) ? 1 : 0;
-  if (known == 0) {
-    validateScene(scene, source);
-  } else {
-    // The rules live in validateScene alone; a mesh that already passed them is
-    // replaced by an empty one (which passes trivially), so its vertices are
-    // not read again. Copying the scene costs per object, never per vertex.
-    static const std::shared_ptr<const Mesh> standIn = std::make_shared<const Mesh>();
-    Scene checked = scene;
-    for (Object& object : checked.objects)
-      if (validated(object.mesh.get())) object.mesh = standIn;
-    validateScene(checked, source);
-  }
+  detail::validateScene(scene, source, [this](const Mesh* mesh) { return validated(mesh); });
   meshChecks_ += scene.objects.size() - known;
   for (const Object& object : scene.objects)
     if (!validated(object.mesh.get())) known_[object.mesh.get()] = object.mesh;

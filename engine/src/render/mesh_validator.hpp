@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
-// validateScene for every frame, reading each mesh's vertex data once: a mesh
-// that passed once is remembered (by address, with a weak_ptr so that a freed
-// mesh whose address is reused is checked again) and stood in for by an empty
-// mesh in later frames. Everything else of the scene is checked every frame, in
-// validateScene's own order and with its messages, so a bad mesh gives exactly
-// the error validateScene gives. Meshes are immutable once drawn (the
+// validateScene for every frame, reading each mesh's vertex data once: a mesh that passed once
+// is remembered (by address, with a weak_ptr so that a freed mesh whose address is reused is
+// checked again) and not read in later frames (detail::validateScene's knownValid). Everything
+// else of the scene is checked every frame, in validateScene's own order and with its messages,
+// so a bad mesh gives exactly the error validateScene gives. Meshes are immutable once drawn (the
 // renderer's GPU copy is made once too). Pure CPU: no device.
 #pragma once
 

@@ -5,7 +5,9 @@
 // Every checker throws facet::InputError(source, prefix + "." + field, value, why).
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "facet/scene.hpp"
 
@@ -13,6 +15,8 @@ namespace facet::detail {
 
 // Shortest round-trip text for numbers and vectors, as quoted in messages: "0.1", "[1, 0, 0]".
 std::string numberText(double value);
+// A float as the shortest text that reads back to it ("0.05", not "0.05000000074505806").
+std::string numberText(float value);
 std::string vectorText(const float* values, int count);
 std::string vectorText(const glm::vec3& v);
 std::string vectorText(const glm::vec4& v);
@@ -26,6 +30,15 @@ void checkShape(const Shape& shape, const std::string& source, const std::string
 // (inverse transpose) stay finite and counter-clockwise stays front-facing.
 void checkModelMatrix(const glm::mat4& model, const std::string& source, const std::string& field);
 void checkCamera(const Camera& camera, const std::string& source, const std::string& prefix);
+// The same, naming each field by `fieldOf(key)`: for a camera whose fields were written in
+// different places (a job file's layers).
+using FieldOf = std::function<std::string(std::string_view key)>;
+void checkCamera(const Camera& camera, const std::string& source, const FieldOf& fieldOf);
+// validateScene, except that a mesh for which `knownValid(mesh)` is true is not read again: its
+// vertex data passed these rules before, and a mesh is immutable once made (the renderer's
+// MeshValidator). Every other rule is checked, in validateScene's order and with its messages.
+using MeshKnownValid = std::function<bool(const Mesh* mesh)>;
+void validateScene(const Scene& scene, const std::string& source, const MeshKnownValid& knownValid);
 // `objectCount` bounds the node index of a Node attachment.
 void checkLight(const Light& light, std::size_t objectCount, const std::string& source,
                 const std::string& prefix);

@@ -61,6 +61,9 @@ void checkNonZeroVector(const glm::vec3& v, const std::string& source, const std
 std::string numberText(double value) {
   return geometry::numberText(value);
 }
+std::string numberText(float value) {
+  return geometry::numberText(value);
+}
 
 std::string vectorText(const float* values, int count) {
   std::string text = "[";
@@ -173,20 +176,18 @@ void checkModelMatrix(const glm::mat4& model, const std::string& source, const s
   }
 }
 
-void checkCamera(const Camera& camera, const std::string& source, const std::string& prefix) {
+void checkCamera(const Camera& camera, const std::string& source, const FieldOf& fieldOf) {
   if (!finite(camera.position)) {
-    throw InputError(source, join(prefix, "position"), vectorText(camera.position),
-                     "must be finite");
+    throw InputError(source, fieldOf("position"), vectorText(camera.position), "must be finite");
   }
   if (!finite(camera.target)) {
-    throw InputError(source, join(prefix, "target"), vectorText(camera.target), "must be finite");
+    throw InputError(source, fieldOf("target"), vectorText(camera.target), "must be finite");
   }
   if (!withinCoordinateBound(camera.position))
-    throw InputError(source, join(prefix, "position"), vectorText(camera.position),
+    throw InputError(source, fieldOf("position"), vectorText(camera.position),
                      kCoordinateBoundText);
   if (!withinCoordinateBound(camera.target))
-    throw InputError(source, join(prefix, "target"), vectorText(camera.target),
-                     kCoordinateBoundText);
+    throw InputError(source, fieldOf("target"), vectorText(camera.target), kCoordinateBoundText);
   // Relative to the scene's own size (the camera's distance from the origin), so that a scene
   // of a few nanometres is as good as one of a few metres; the difference must only survive
   // float precision, and a camera at the origin looking at the origin is refused.
@@ -194,34 +195,39 @@ void checkCamera(const Camera& camera, const std::string& source, const std::str
   const double scale =
       std::max(glm::length(glm::dvec3(camera.position)), glm::length(glm::dvec3(camera.target)));
   if (!(glm::length(forward) > 1e-6 * scale) || !(glm::length(forward) > 0.0)) {
-    throw InputError(source, join(prefix, "target"), vectorText(camera.target),
+    throw InputError(source, fieldOf("target"), vectorText(camera.target),
                      "must differ from the camera position " + vectorText(camera.position));
   }
-  checkNonZeroVector(camera.up, source, join(prefix, "up"), "it gives the camera's roll");
+  checkNonZeroVector(camera.up, source, fieldOf("up"), "it gives the camera's roll");
   const double sine =
       glm::length(glm::cross(glm::normalize(forward), glm::normalize(glm::dvec3(camera.up))));
   if (!(sine > 1e-6)) {
     throw InputError(
-        source, join(prefix, "up"), vectorText(camera.up),
+        source, fieldOf("up"), vectorText(camera.up),
         "must not be parallel to the view direction " + vectorText(glm::vec3(forward)));
   }
   if (camera.projection != Camera::Projection::Perspective &&
       camera.projection != Camera::Projection::Orthographic) {
-    throw InputError(source, join(prefix, "projection"),
+    throw InputError(source, fieldOf("projection"),
                      std::to_string(static_cast<int>(camera.projection)),
                      "must be perspective or orthographic");
   }
   if (!std::isfinite(camera.fovYDegrees) || !(camera.fovYDegrees > 0.0f) ||
       !(camera.fovYDegrees < 180.0f)) {
-    throw InputError(source, join(prefix, "fov_y"), numberText(camera.fovYDegrees),
+    throw InputError(source, fieldOf("fov_y"), numberText(camera.fovYDegrees),
                      "must be in (0, 180) degrees");
   }
-  geometry::requirePositive(camera.orthoHeight, source, join(prefix, "ortho_height"));
-  geometry::requirePositive(camera.nearPlane, source, join(prefix, "near"));
+  geometry::requirePositive(camera.orthoHeight, source, fieldOf("ortho_height"));
+  geometry::requirePositive(camera.nearPlane, source, fieldOf("near"));
   if (!std::isfinite(camera.farPlane) || !(camera.farPlane > camera.nearPlane)) {
-    throw InputError(source, join(prefix, "far"), numberText(camera.farPlane),
+    throw InputError(source, fieldOf("far"), numberText(camera.farPlane),
                      "must be finite and greater than near (" + numberText(camera.nearPlane) + ")");
   }
+}
+
+void checkCamera(const Camera& camera, const std::string& source, const std::string& prefix) {
+  checkCamera(camera, source,
+              [&](std::string_view key) { return join(prefix, std::string(key).c_str()); });
 }
 
 void checkLight(const Light& light, std::size_t objectCount, const std::string& source,
@@ -341,7 +347,11 @@ bool validMethod(ShadingMethod method) {
 }  // namespace
 
 void validateScene(const Scene& scene, const std::string& source) {
-  using namespace detail;
+  detail::validateScene(scene, source, detail::MeshKnownValid());
+}
+
+void detail::validateScene(const Scene& scene, const std::string& source,
+                           const MeshKnownValid& knownValid) {
   if (!validMethod(scene.method)) {
     throw InputError(source, "method", std::to_string(static_cast<std::uint32_t>(scene.method)),
                      "must be flat, gouraud or phong");
@@ -362,7 +372,8 @@ void validateScene(const Scene& scene, const std::string& source) {
     const Object& object = scene.objects[i];
     const std::string prefix = "objects[" + std::to_string(i) + "]";
     checkShape(object.shape, source, prefix);
-    checkMesh(object.mesh, source, prefix + ".mesh");
+    if (!knownValid || !knownValid(object.mesh.get()))
+      checkMesh(object.mesh, source, prefix + ".mesh");
     checkModelMatrix(object.model, source, prefix + ".matrix");
     checkMaterial(object.material, source, prefix + ".material");
     if (object.backMaterial) checkMaterial(*object.backMaterial, source, prefix + ".back_material");
