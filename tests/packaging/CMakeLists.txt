@@ -44,3 +44,10 @@ if(NOT FACET_SANITIZE)
   set_tests_properties(packaging.InstallAndConsume PROPERTIES
     LABELS install TIMEOUT 300 RESOURCE_LOCK facet_build_tree)
 endif()
+
+# The engine's layers, by its #include lines (docs/ARCHITECTURE.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME packaging.EngineFoldersIncludeOnlyTheirLayers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py
+                 ${PROJECT_SOURCE_DIR}/engine)
+set_tests_properties(packaging.EngineFoldersIncludeOnlyTheirLayers PROPERTIES LABELS packaging)
