@@ -767,20 +767,23 @@ TEST(ValidationRules, UnsatisfiedDependencyOfANodeLightWithoutTheLightsIsRefused
             "t.gltf: nodes[0].extensions.KHR_lights_punctual.light = 0: no such light: the file "
             "has no lights (extensions.KHR_lights_punctual.lights at its top level is missing or "
             "empty)");
-  d["extensions"] = {{"KHR_lights_punctual", Json::object()}};
+  d["extensions"] = {{"KHR_lights_punctual", {{"lights", Json::array()}}}};
   EXPECT_EQ(errorOf(d),
             "t.gltf: nodes[0].extensions.KHR_lights_punctual.light = 0: no such light: the file "
             "has no lights (extensions.KHR_lights_punctual.lights at its top level is missing or "
             "empty)");
 }
 
-TEST(ValidationRules, UndefinedPropertyASpotLightWithoutSpotIsRefused) {
+TEST(ValidationRules, UndefinedPropertyASpotLightWithoutSpotOrTheLightsArrayIsRefused) {
   Json d = triangle();
   d["extensionsUsed"] = {"KHR_lights_punctual"};
   d["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "spot"}}}}}}};
   EXPECT_EQ(errorOf(d),
             "t.gltf: extensions.KHR_lights_punctual.lights[0].spot = (missing): required by type "
             "\"spot\"");
+  // The extension's object at the root without its lights, used by a node or not.
+  d["extensions"]["KHR_lights_punctual"] = Json::object();
+  EXPECT_EQ(errorOf(d), "t.gltf: extensions.KHR_lights_punctual.lights = (missing): required");
 }
 
 TEST(ValidationRules, ExtensionsInTheirPlacesAreNotNotedAsMisplaced) {

@@ -123,9 +123,11 @@ class Checker {
     static const Json kEmpty = Json::array();
     const Json* extensions = find(root, "extensions");
     const Json* punctual = extensions ? find(*extensions, "KHR_lights_punctual") : nullptr;
+    const std::string field = "extensions.KHR_lights_punctual.lights";
+    // UNDEFINED_PROPERTY: the extension's object at the root holds the lights.
+    if (punctual && punctual->is_object() && !find(*punctual, "lights")) missing(field);
     const Json* list = punctual ? find(*punctual, "lights") : nullptr;
     if (!list) return kEmpty;
-    const std::string field = "extensions.KHR_lights_punctual.lights";
     requireArray(*list, field);
     for (std::size_t i = 0; i < list->size(); ++i) {
       if (!(*list)[i].is_object()) fail(at(field, i), (*list)[i], "expected a JSON object {...}");
