@@ -45,7 +45,10 @@ Scene SceneReader::read(const Json& root) {
     requireArray(*v, "models");
     for (std::size_t i = 0; i < v->size(); ++i) model((*v)[i], jsonElement("models", i), scene);
   }
-  if (const Json* v = find(root, "lights")) scene.lights = lights(*v, "lights", scene.objects);
+  // After the models' own lights (scene_models.cpp).
+  if (const Json* v = find(root, "lights")) {
+    for (Light& l : lights(*v, "lights", scene.objects)) scene.lights.push_back(l);
+  }
   validateScene(scene, source());
   return scene;
 }
