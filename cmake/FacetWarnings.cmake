@@ -17,5 +17,7 @@ if(FACET_SANITIZE)
   target_compile_options(facet_sanitizers INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(facet_sanitizers INTERFACE -fsanitize=address,undefined)
+  # engine/src/vk/keep_loaded.hpp: the Vulkan driver and layers stay loaded for LeakSanitizer.
+  target_compile_definitions(facet_sanitizers INTERFACE FACET_SANITIZER_BUILD)
 endif()
 target_link_libraries(facet_warnings INTERFACE facet_sanitizers)

@@ -7,6 +7,7 @@
 
 #include "facet/errors.hpp"
 #include "vk/check.hpp"
+#include "vk/keep_loaded.hpp"
 
 namespace facet::vk {
 namespace {
@@ -116,6 +117,7 @@ Context::Context(const ContextOptions& options) : options_(options) {
                       "); on Debian install mesa-vulkan-drivers for lavapipe");
   FACET_VK_CHECK_RESULT("vkCreateInstance", created);
   instance_ = Instance(instance);
+  keepLoadedLibrariesForLeakChecks();  // the driver and layers (sanitizer builds only)
 
   if (options_.validation) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -188,6 +190,7 @@ Context::Context(const ContextOptions& options) : options_(options) {
   VkDevice device = VK_NULL_HANDLE;
   FACET_VK_CHECK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device));
   device_ = Device(device);
+  keepLoadedLibrariesForLeakChecks();
   vkGetDeviceQueue(device, queueFamily_, 0, &queue_);
 }
 
