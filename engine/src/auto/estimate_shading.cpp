@@ -83,27 +83,16 @@ ShadingEquation::LightAt ShadingEquation::lightAt(const EyeLight& light, const g
 glm::dvec3 ShadingEquation::shade(const glm::dvec3& p, const glm::dvec3& rawNormal,
                                   const Material& m, bool clampResult) const {
   glm::dvec3 colour = rgb(m.emission) + rgb(m.ambient) * globalAmbient_;
-  const double n2 = glm::dot(rawNormal, rawNormal);
-  const bool hasNormal = n2 >= kZeroLength2;
-  const glm::dvec3 n = hasNormal ? rawNormal / std::sqrt(n2) : glm::dvec3(0.0);
-  const double p2 = glm::dot(p, p);
-  const glm::dvec3 v = p2 > 0.0 ? -p / std::sqrt(p2) : glm::dvec3(0.0, 0.0, 1.0);
+  const ViewAt view = viewAt(p, rawNormal);
   const bool specular = m.hasSpecular();
   for (const EyeLight& light : lights_) {
     const LightAt at = lightAt(light, p);
     const glm::dvec3& l = at.l;
     const glm::dvec3 ambient = rgb(m.ambient) * light.ambient;
-    const double ln = glm::dot(l, n);
+    const double ln = glm::dot(l, view.n);
     glm::dvec3 term =
-        ambient + (hasNormal ? std::max(ln, 0.0) : 0.0) * rgb(m.diffuse) * light.diffuse;
-    if (specular) {
-      const glm::dvec3 h = l + v;
-      const double h2 = glm::dot(h, h);
-      if (hasNormal && ln > 0.0 && h2 >= kZeroLength2) {
-        term += definedPow(glm::dot(n, h / std::sqrt(h2)), m.shininess) * rgb(m.specular) *
-                light.specular;
-      }
-    }
+        ambient + (view.hasNormal ? std::max(ln, 0.0) : 0.0) * rgb(m.diffuse) * light.diffuse;
+    if (specular) term += highlight(view, l, ln, m.shininess) * rgb(m.specular) * light.specular;
     colour += at.atPoint ? ambient : at.factor * term;
   }
   return clampResult ? glm::clamp(colour, 0.0, 1.0) : glm::clamp(colour, 0.0, 65504.0);
@@ -133,26 +122,39 @@ ShadingEquation::SurfacePoint ShadingEquation::surfacePoint(const SurfaceMateria
   return out;
 }
 
+ShadingEquation::ViewAt ShadingEquation::viewAt(const glm::dvec3& p, const glm::dvec3& rawNormal) {
+  ViewAt view;
+  const double n2 = glm::dot(rawNormal, rawNormal);
+  view.hasNormal = n2 >= kZeroLength2;
+  if (view.hasNormal) view.n = rawNormal / std::sqrt(n2);
+  const double p2 = glm::dot(p, p);
+  if (p2 > 0.0) view.v = -p / std::sqrt(p2);
+  if (view.hasNormal) view.mu = std::clamp(glm::dot(view.n, view.v), 0.0, 1.0);
+  return view;
+}
+
+double ShadingEquation::highlight(const ViewAt& view, const glm::dvec3& l, double ln,
+                                  double shininess) {
+  const glm::dvec3 h = l + view.v;
+  const double h2 = glm::dot(h, h);
+  if (!view.hasNormal || !(ln > 0.0) || !(h2 >= kZeroLength2)) return 0.0;
+  return definedPow(glm::dot(view.n, h / std::sqrt(h2)), shininess);
+}
+
 glm::dvec3 ShadingEquation::shadeSurface(const glm::dvec3& p, const glm::dvec3& rawNormal,
                                          const SurfacePoint& m) const {
-  const double n2 = glm::dot(rawNormal, rawNormal);
-  const bool hasNormal = n2 >= kZeroLength2;
-  const glm::dvec3 n = hasNormal ? rawNormal / std::sqrt(n2) : glm::dvec3(0.0);
-  const double p2 = glm::dot(p, p);
-  const glm::dvec3 v = p2 > 0.0 ? -p / std::sqrt(p2) : glm::dvec3(0.0, 0.0, 1.0);
-  const double mu = hasNormal ? std::clamp(glm::dot(n, v), 0.0, 1.0) : 0.0;
-  const glm::dvec3 ka = m.kd + ambientSpecular(m.ks, m.roughness, mu);
+  const ViewAt view = viewAt(p, rawNormal);
+  const bool hasNormal = view.hasNormal;
+  const glm::dvec3& n = view.n;
+  const glm::dvec3 ka = m.kd + ambientSpecular(m.ks, m.roughness, view.mu);
   const glm::dvec3 ks = m.ks * ((m.shininess + 2.0) / 8.0);
   glm::dvec3 colour = m.ke + ka * globalAmbient_;
   for (const EyeLight& light : lights_) {
     const LightAt at = lightAt(light, p);
     const glm::dvec3 ambient = ka * light.ambient;
     const double ln = glm::dot(at.l, n);
-    glm::dvec3 term = ambient + (hasNormal ? std::max(ln, 0.0) : 0.0) * m.kd * light.diffuse;
-    const glm::dvec3 h = at.l + v;
-    const double h2 = glm::dot(h, h);
-    if (hasNormal && ln > 0.0 && h2 >= kZeroLength2)
-      term += definedPow(glm::dot(n, h / std::sqrt(h2)), m.shininess) * ks * light.specular;
+    const glm::dvec3 term = ambient + (hasNormal ? std::max(ln, 0.0) : 0.0) * m.kd * light.diffuse +
+                            highlight(view, at.l, ln, m.shininess) * ks * light.specular;
     colour += at.atPoint ? ambient : at.factor * term;
   }
   return glm::clamp(colour, 0.0, 1.0);
@@ -161,13 +163,10 @@ glm::dvec3 ShadingEquation::shadeSurface(const glm::dvec3& p, const glm::dvec3& 
 void ShadingEquation::shadeSplit(const glm::dvec3& p, const glm::dvec3& rawNormal,
                                  const SurfacePoint& m, bool clampAtVertex, glm::dvec3& d,
                                  glm::dvec3& s) const {
-  const double n2 = glm::dot(rawNormal, rawNormal);
-  const bool hasNormal = n2 >= kZeroLength2;
-  const glm::dvec3 n = hasNormal ? rawNormal / std::sqrt(n2) : glm::dvec3(0.0);
-  const double p2 = glm::dot(p, p);
-  const glm::dvec3 v = p2 > 0.0 ? -p / std::sqrt(p2) : glm::dvec3(0.0, 0.0, 1.0);
-  const double mu = hasNormal ? std::clamp(glm::dot(n, v), 0.0, 1.0) : 0.0;
-  const glm::dvec3 lobeAmbient = ambientSpecular(m.ks, m.roughness, mu);
+  const ViewAt view = viewAt(p, rawNormal);
+  const bool hasNormal = view.hasNormal;
+  const glm::dvec3& n = view.n;
+  const glm::dvec3 lobeAmbient = ambientSpecular(m.ks, m.roughness, view.mu);
   const double norm = (m.shininess + 2.0) / 8.0;
   d = m.kd * globalAmbient_;
   s = lobeAmbient * globalAmbient_;
@@ -177,12 +176,8 @@ void ShadingEquation::shadeSplit(const glm::dvec3& p, const glm::dvec3& rawNorma
     const double ln = glm::dot(at.l, n);
     const glm::dvec3 diffuseTerm =
         ambient + (hasNormal ? std::max(ln, 0.0) : 0.0) * m.kd * light.diffuse;
-    const glm::dvec3 h = at.l + v;
-    const double h2 = glm::dot(h, h);
-    const bool lit = hasNormal && ln > 0.0 && h2 >= kZeroLength2;
     const glm::dvec3 specularTerm =
-        (lit ? definedPow(glm::dot(n, h / std::sqrt(h2)), m.shininess) * norm : 0.0) * m.ks *
-        light.specular;
+        highlight(view, at.l, ln, m.shininess) * norm * m.ks * light.specular;
     d += at.atPoint ? ambient : at.factor * diffuseTerm;
     s += at.atPoint ? lobeAmbient * light.ambient
                     : at.factor * (specularTerm + lobeAmbient * light.ambient);

@@ -67,6 +67,18 @@ class ShadingEquation {
   };
   static LightAt lightAt(const EyeLight& light, const glm::dvec3& p);
 
+  // The unit normal (where it is defined), the direction to the eye and N.V at p, as both of
+  // surface.glsl's functions start.
+  struct ViewAt {
+    bool hasNormal = false;
+    glm::dvec3 n{0.0}, v{0.0, 0.0, 1.0};
+    double mu = 0.0;  // N.V clamped to [0, 1]; 0 without a normal
+  };
+  static ViewAt viewAt(const glm::dvec3& p, const glm::dvec3& rawNormal);
+  // The Blinn-Phong highlight (N.H)^shininess for a light in direction l with N.L = ln, or 0
+  // where the contract leaves it out (no normal, the light behind, H undefined).
+  static double highlight(const ViewAt& view, const glm::dvec3& l, double ln, double shininess);
+
   glm::dvec3 globalAmbient_;
   std::vector<EyeLight> lights_;
 };
