@@ -46,14 +46,29 @@ def save(fig, name):
 points = rows("points.csv")
 train = [r for r in points if r["set"] == "train"]
 sizes = [r for r in points if r["set"] == "size"]
+clamped = [r for r in points if r["set"] == "clamp"]
+# The lecture sphere's image size in the size sweep's panels: 512 (128 in a --quick run).
+BIG = "512" if any(r["size"] == "512" for r in sizes) else max((r["size"] for r in sizes), key=int)
+msaa = [r for r in points if r["set"] == "samples"]
+VERTEX = "#17becf"  # Gouraud with the vertex clamp
 
 
 def panel_points(scene):
     if scene == "sphere":  # the lecture sphere at 512 x 512
-        return [r for r in sizes if r["size"] == "512"], "lecture sphere, 512², lecture light, β 100"
+        return [r for r in sizes if r["size"] == BIG], f"lecture sphere, {BIG}², lecture light, β 100"
     light = "spot" if scene == "plane" else "point-near"
-    sel = [r for r in train if r["scene"] == scene and r["light"] == light and r["shininess"] == "40"]
-    return sel, f"{scene}, 256², {light} light, β 40"
+    shininess = "40" if any(r["shininess"] == "40" for r in train) else min((r["shininess"] for r in train), key=float)
+    sel = [r for r in train if r["scene"] == scene and r["light"] == light and r["shininess"] == shininess]
+    return sel, f"{scene}, {sel[0]['size'] if sel else 256}², {light} light, β {shininess}"
+
+
+def panel_clamped(scene):
+    """Gouraud with the vertex clamp in the panel's case (the clamp set has shininess 10 and 160,
+    not 40: for the torus, plane and teapot panels the nearest, 10 and 160, are not the same
+    case, so only the sphere panel shows it)."""
+    if scene == "sphere":
+        return [r for r in clamped if r["size"] == BIG and r["light"] == "lecture"]
+    return []
 
 
 PANELS = ["sphere", "torus", "plane", "teapot"]
@@ -81,6 +96,9 @@ for ax, scene in zip(axes.flat, PANELS):
         ax.plot(x, y, "o-", color=COLOURS[m], label=m, ms=4)
         for r, xi, yi in zip(ms, x, y):
             ax.annotate(tess(r), (xi, yi), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    vc = panel_clamped(scene)
+    if vc:
+        ax.plot([num(r, "ms") for r in vc], [max(num(r, "p99"), FLOOR) for r in vc], "^:", color=VERTEX, ms=4, label="gouraud, vertex clamp")
     front = pareto(sel)
     ax.step([p[0] for p in front], [p[1] for p in front], "k--", where="post", lw=1, label="Pareto front")
     ax.axhline(TOLERANCE, color="grey", lw=0.8, ls=":")
@@ -162,6 +180,60 @@ fig.savefig(os.path.join(out, "stability_map.png"), dpi=110)
 fig.savefig(os.path.join(out, "stability_map.svg"))
 plt.close(fig)
 
+# 4b. The outline: the measured gap between the polygonal and the true outline (max over 2048
+# directions; the teapot 512) and auto's predicted bound, against triangles; and over the whole
+# covered image (interior and outline together) the p99 error against the interior p99.
+fig, axes = plt.subplots(1, 2, figsize=(12, 4.6))
+ax = axes[0]
+SHAPES = {"sphere": "#1f77b4", "torus": "#ff7f0e", "teapot": "#9467bd"}
+for scene, colour in SHAPES.items():
+    sel = [r for r in train if r["scene"] == scene and r["method"] == "phong" and r["light"] in ("point-near", "lecture") and r["shininess"] == train[0]["shininess"]]
+    sel = sorted(sel, key=lambda r: int(r["triangles"]))
+    x = [num(r, "triangles") for r in sel]
+    ax.plot(x, [max(num(r, "outline_max_px"), 1e-3) for r in sel], "o-", color=colour, ms=4, label=f"{scene}: measured")
+    ax.plot(x, [max(num(r, "outline_predicted_px"), 1e-3) for r in sel], "--", color=colour, lw=1, label=f"{scene}: predicted")
+ax.axhline(0.5, color="grey", lw=0.8, ls=":")
+ax.set_xscale("log")
+ax.set_yscale("log")
+ax.set_xlabel("triangles")
+ax.set_ylabel("outline gap, px (max along the outline)")
+ax.set_title("the polygonal outline against the true one, 256²", fontsize=10)
+ax.legend(fontsize=7, ncol=2)
+ax = axes[1]
+sel = [r for r in sizes if r["size"] == BIG]
+for m in METHODS:
+    ms = sorted([r for r in sel if r["method"] == m], key=lambda r: int(r["triangles"]))
+    x = [num(r, "triangles") for r in ms]
+    ax.plot(x, [max(num(r, "p99"), FLOOR) for r in ms], "o-", color=COLOURS[m], ms=4, label=f"{m}: interior")
+    ax.plot(x, [max(num(r, "covered_p99"), FLOOR) for r in ms], "s--", color=COLOURS[m], ms=3, alpha=0.7, label=f"{m}: every covered pixel")
+ax.axhline(TOLERANCE, color="grey", lw=0.8, ls=":")
+ax.set_xscale("log")
+ax.set_yscale("log")
+ax.set_xlabel("triangles")
+ax.set_ylabel("p99 error (1/255)")
+ax.set_title("lecture sphere, 512²: interior against the whole covered image", fontsize=10)
+ax.legend(fontsize=7, ncol=2)
+save(fig, "outline")
+
+# 4c. Multisampling: the error over the pixels the true outline crosses (against 8 x 8 rays a
+# pixel), 1 and 4 samples, against ms per frame.
+if msaa:
+    scenes = [s for s in ("sphere", "torus", "teapot") if any(r["scene"] == s for r in msaa)]
+    fig, axes = plt.subplots(1, len(scenes), figsize=(5.2 * len(scenes), 4.6), squeeze=False)
+    for ax, scene in zip(axes[0], scenes):
+        for m in METHODS:
+            for samples, style in (("1", "o-"), ("4", "s--")):
+                ms = sorted([r for r in msaa if r["scene"] == scene and r["method"] == m and r["samples"] == samples], key=lambda r: int(r["triangles"]))
+                ax.plot([num(r, "ms") for r in ms], [max(num(r, "edge_mean"), 0.1) for r in ms], style, color=COLOURS[m], ms=4,
+                        alpha=1.0 if samples == "4" else 0.6, label=f"{m}, {samples} sample{'s' if samples == '4' else ''}")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("ms per frame (median, lavapipe)")
+        ax.set_ylabel("mean error on the outline's pixels (1/255)")
+        ax.set_title(f"{scene}, 256²: the outline with and without MSAA", fontsize=10)
+        ax.legend(fontsize=7, ncol=2)
+    save(fig, "msaa")
+
 # 5. The auto model: measured p99 against z = 1 + the estimate, with the fitted step function, per
 # shape kind.
 model = json.load(open(os.path.join(out, "auto_model.json")))
@@ -191,7 +263,7 @@ for ax, m in zip(axes, METHODS):
 save(fig, "auto_model")
 
 # 6. Auto on the held-out scenes.
-au = [r for r in rows("auto.csv") if r["cheapest_method"]]
+au = [r for r in rows("auto.csv") if r["cheapest_method"] and r.get("outline_tolerance", "ignored") == "0.5"]
 fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
 ax = axes[0]
 ax.scatter([num(r, "tolerance") for r in au], [max(num(r, "auto_p99"), FLOOR) for r in au], s=12, alpha=0.6)
@@ -206,7 +278,7 @@ ax = axes[1]
 ratios = [num(r, "time_ratio") for r in au]
 ax.hist(ratios, bins=30)
 ax.axvline(1.15, color="k", ls="--", lw=1, label="1.15")
-ax.set_xlabel("auto's ms / cheapest swept configuration within E (timed in alternation)")
+ax.set_xlabel("auto's ms / cheapest swept configuration within E and 0.5 px (timed in alternation)")
 ax.set_ylabel("cases")
 ax.legend()
 save(fig, "auto_heldout")
@@ -217,17 +289,86 @@ lines = ["# Study tables", "", f"Generated by `scripts/study.sh` on {summary['de
          f"in {summary['study_s']:.0f} s (ray casts {summary['ray_cast_s']:.0f} s). Errors: interior, per pixel the largest "
          "channel difference, in 1/255.", ""]
 lines += ["## The lecture sphere at 512 x 512 (lecture light, shininess 100)", "",
-          "| method | segments | triangles | ms | p99 | mean | RMSE | max | share > 2/255 | silhouette p99 |",
-          "|---|---|---|---|---|---|---|---|---|---|"]
+          "Interior as above; *covered*: every pixel either image covers, against the one-ray truth; *outline*: the "
+          "polygonal outline's largest gap to the true circle, px.", "",
+          "| method | segments | triangles | ms | p99 | mean | RMSE | max | share > 2/255 | silhouette p99 | covered p99 | covered mean | outline px |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for m in METHODS:
     for r in [r for r in sizes if r["size"] == "512" and r["method"] == m]:
         lines.append(f"| {m} | {tess(r)} | {r['triangles']} | {num(r,'ms'):.2f} | {num(r,'p99'):.0f} | {num(r,'mean'):.2f} | "
-                     f"{num(r,'rmse'):.2f} | {num(r,'max'):.0f} | {100*num(r,'share_over_2'):.1f}% | {num(r,'silhouette_p99'):.0f} |")
-lines += ["", "## Against the peer (lecture sphere, 64 segments, 512 x 512, same run)", "",
-          "| method | peer ms | Facet ms | ratio | peer p99 | Facet p99 | peer mean | Facet mean |", "|---|---|---|---|---|---|---|---|"]
+                     f"{num(r,'rmse'):.2f} | {num(r,'max'):.0f} | {100*num(r,'share_over_2'):.1f}% | {num(r,'silhouette_p99'):.0f} | "
+                     f"{num(r,'covered_p99'):.0f} | {num(r,'covered_mean'):.2f} | {num(r,'outline_max_px'):.2f} |")
+lines += ["", "## Against the peer (lecture sphere, 64 segments, same run)", "",
+          "| method | size | peer ms | Facet ms | ratio | peer p99 | Facet p99 | peer max | Facet max | peer mean | Facet mean |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
 for p in summary["peer"]:
-    lines.append(f"| {p['method']} | {p['peer_draw_ms']:.2f} | {p['facet_ms']:.2f} | {p['facet_ms']/p['peer_draw_ms']:.2f} | "
-                 f"{p['peer_p99']:.0f} | {p['facet_p99']:.0f} | {p['peer_mean']:.2f} | {p['facet_mean']:.2f} |")
+    if "peer_draw_ms" not in p:
+        continue
+    lines.append(f"| {p['method']} | {p['size']} | {p['peer_draw_ms']:.2f} | {p['facet_ms']:.2f} | {p['facet_ms']/p['peer_draw_ms']:.2f} | "
+                 f"{p['peer_p99']:.0f} | {p['facet_p99']:.0f} | {p['peer_max']:.0f} | {p['facet_max']:.0f} | {p['peer_mean']:.2f} | {p['facet_mean']:.2f} |")
+for p in summary["peer"]:
+    if p.get("gouraud_clamp") == "vertex":
+        lines.append(f"| gouraud, vertex clamp | {p['size']} | | {p['facet_ms']:.2f} | | | {p['facet_p99']:.0f} | | {p['facet_max']:.0f} | | {p['facet_mean']:.2f} |")
+
+# Gouraud both ways, per training case of the clamp set: at each rung, the two clamps' p99.
+lines += ["", "## Gouraud, the two clamps (fragment: the default, the lecture's; vertex: the fixed-function pipeline's)", "",
+          "Same case, same rung; interior p99 and max, 1/255. The lecture sphere at 512 x 512 first, then each scene's cases "
+          "of the clamp set summed up: in how many (case x rung) pairs the fragment clamp is at least as close.", "",
+          "| segments | fragment p99 | vertex p99 | fragment max | vertex max | fragment ms | vertex ms |", "|---|---|---|---|---|---|---|"]
+frag = {tess(r): r for r in sizes if r["size"] == "512" and r["method"] == "gouraud"}
+for r in [r for r in clamped if r["size"] == "512"]:
+    f = frag.get(tess(r))
+    if f:
+        lines.append(f"| {tess(r)} | {num(f,'p99'):.0f} | {num(r,'p99'):.0f} | {num(f,'max'):.0f} | {num(r,'max'):.0f} | {num(f,'ms'):.2f} | {num(r,'ms'):.2f} |")
+lines += ["", "| scene | pairs | fragment p99 <= vertex p99 | fragment max <= vertex max | median p99 fragment / vertex |", "|---|---|---|---|---|"]
+key = lambda r: (r["scene"], r["light"], r["shininess"], r["size"], r["tessellation"])
+trained = {key(r): r for r in train if r["method"] == "gouraud"}
+for scene in ("sphere", "torus", "plane", "teapot"):
+    pairs = [(trained[key(r)], r) for r in clamped if r["scene"] == scene and key(r) in trained]
+    if not pairs:
+        continue
+    p99_ok = sum(num(f, "p99") <= num(v, "p99") for f, v in pairs)
+    max_ok = sum(num(f, "max") <= num(v, "max") for f, v in pairs)
+    ratios = sorted((num(f, "p99") + 0.5) / (num(v, "p99") + 0.5) for f, v in pairs)
+    lines.append(f"| {scene} | {len(pairs)} | {p99_ok} | {max_ok} | {ratios[len(ratios)//2]:.2f} |")
+
+# Multisampling.
+if msaa:
+    lines += ["", "## Multisampling: 1 and 4 samples a pixel (256 x 256)", "",
+              "*edge*: the pixels the true outline crosses, against a ray cast of 8 x 8 rays a pixel (largest channel difference, "
+              "1/255); *interior p99* against one ray a pixel centre, where the device shades with either sample count. "
+              "*per ms*: how much of the 1-sample edge mean the 4 samples remove per extra millisecond.", "",
+              "| scene | method | tessellation | ms 1 / 4 | edge mean 1 / 4 | edge p99 1 / 4 | interior p99 1 / 4 | outline px | edge mean removed per ms |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    by = {}
+    for r in msaa:
+        by.setdefault((r["scene"], r["method"], r["tessellation"]), {})[r["samples"]] = r
+    for (scene, m, t), pair in by.items():
+        if "1" not in pair or "4" not in pair:
+            continue
+        a, b = pair["1"], pair["4"]
+        extra = num(b, "ms") - num(a, "ms")
+        gain = num(a, "edge_mean") - num(b, "edge_mean")
+        per = f"{gain / extra:.2f}/255" if extra > 0.005 else "(no measurable cost)"
+        lines.append(f"| {scene} | {m} | {t.split(' ')[-1]} | {num(a,'ms'):.2f} / {num(b,'ms'):.2f} | {num(a,'edge_mean'):.1f} / {num(b,'edge_mean'):.1f} | "
+                     f"{num(a,'edge_p99'):.0f} / {num(b,'edge_p99'):.0f} | {num(a,'p99'):.0f} / {num(b,'p99'):.0f} | {num(a,'outline_max_px'):.2f} | {per} |")
+
+# Meshes.
+if os.path.exists(os.path.join(out, "meshes.csv")):
+    mr = rows("meshes.csv")
+    lines += ["", "## Meshes: each method against Phong on the same mesh (the mesh's own truth)", "",
+              "Per object, the p99 over its pixels 2 or more from its outline; the worst object and the mean over objects.", "",
+              "| mesh | size | method | objects | triangles | ms | worst object p99 | mean object p99 |", "|---|---|---|---|---|---|---|---|"]
+    for r in mr:
+        lines.append(f"| {r['case']} | {r['size']} | {r['method']} | {r['objects']} | {r['triangles']} | {num(r,'ms'):.2f} | {num(r,'worst_object_p99'):.0f} | {num(r,'mean_object_p99'):.1f} |")
+    ma = rows("meshes_auto.csv")
+    if ma:
+        within = sum(int(r["within"]) for r in ma)
+        lines += ["", f"`--method auto` on these meshes, E in {{2, 4, 8, 16}}: {within} of {len(ma)} object cases within E "
+                  f"({100*within/len(ma):.1f}%); auto's total ms over the cheapest single method within E: "
+                  f"{summary['meshes']['auto_ms']:.2f} / {summary['meshes']['cheapest_ms']:.2f} ms "
+                  f"({summary['meshes']['auto_ms']/max(summary['meshes']['cheapest_ms'],1e-9):.3f})."]
+
 lines += ["", f"## Coarsest tessellation within {TOLERANCE:g}/255 (p99), training sweep at 256 x 256", "",
           "| scene | light | shininess | flat | gouraud | phong | cheapest within (ms) |", "|---|---|---|---|---|---|---|"]
 keys = sorted({(r["scene"], r["light"], float(r["shininess"])) for r in train})
@@ -241,14 +382,21 @@ for scene, light, s in keys:
     cheap = min(ok, key=lambda r: num(r, "ms")) if ok else None
     cheap_text = f"{cheap['method']} {tess(cheap)} ({num(cheap,'ms'):.2f})" if cheap else "none"
     lines.append(f"| {scene} | {light} | {s:g} | " + " | ".join(cells) + f" | {cheap_text} |")
-a = summary["auto"]
 lines += ["", "## The automatic choice on held-out scenes", "",
-          f"- cases (held-out scene x E in 2..16 where some swept configuration meets E): {a['cases']} ({a['infeasible']} more where none does)",
-          f"- within E: {a['within_tolerance']} ({100*a['within_tolerance']/max(a['cases'],1):.1f}%)",
-          f"- time within 15% of the cheapest swept configuration within E: {a['within_15_percent']} "
-          f"({100*a['within_15_percent']/max(a['cases'],1):.1f}%); median ratio {a['median_time_ratio']:.2f}, "
-          f"total {a['total_time_ratio']:.2f}, worst {a['max_time_ratio']:.2f}",
-          f"- held-out scenes: {a['heldout_scenes']} (seed {a['heldout_seed']}); choices between the swept rungs (rendered and timed apart): {a['off_grid']}", ""]
+          f"Held-out scenes: {summary['heldout_scenes']} (seed {summary['heldout_seed']}); E in 2..16. A case counts where some "
+          "swept configuration meets the figures asked; the time ratio is auto's ms over the cheapest such configuration, "
+          "timed in alternation.", "",
+          "| outline tolerance | cases | infeasible | interior p99 <= E | outline <= tolerance | both | within 15% of the cheapest | total time ratio | median | worst | between the rungs |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
+for name in ("auto", "auto_outline"):
+    a = summary[name]
+    n = max(a["cases"], 1)
+    tol = "ignored" if a["outline_tolerance"] is None else f"{a['outline_tolerance']:g} px"
+    lines.append(f"| {tol} | {a['cases']} | {a['infeasible']} | {a['within_tolerance']} ({100*a['within_tolerance']/n:.1f}%) | "
+                 f"{a['within_outline']} ({100*a['within_outline']/n:.1f}%) | {a['within_both']} ({100*a['within_both']/n:.1f}%) | "
+                 f"{a['within_15_percent']} ({100*a['within_15_percent']/n:.1f}%) | {a['total_time_ratio']:.2f} | "
+                 f"{a['median_time_ratio']:.2f} | {a['max_time_ratio']:.2f} | {a['off_grid']} |")
+lines.append("")
 with open(os.path.join(out, "TABLES.md"), "w") as f:
     f.write("\n".join(lines) + "\n")
 print(f"study_charts: wrote charts and TABLES.md in {out}")

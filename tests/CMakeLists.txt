@@ -15,7 +15,8 @@ target_link_libraries(facet_unit_tests PRIVATE facet_shaders)
 gtest_discover_tests(facet_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Tests that render on the Vulkan device (lavapipe by default) with validation on, and compare
-# against the CPU reference or the analytic ray cast.
+# against the CPU reference or the analytic ray cast. Test data is read from the source tree
+# (FACET_SOURCE_DIR), e.g. the peer's images in tests/data/peer/ (peer_regression_test.cpp).
 file(GLOB FACET_GPU_TESTS CONFIGURE_DEPENDS gpu/*.cpp)
 add_executable(facet_gpu_tests ${FACET_GPU_TESTS} support/gpu_test.cpp support/image_compare.cpp)
 target_include_directories(facet_gpu_tests PRIVATE support)

@@ -56,94 +56,109 @@ HeldOut heldOutProof(Study& study, const AutoModel& model, bool quick, std::uint
   std::fprintf(stderr, "facet_study: held-out scenes swept (%.0f s)\n",
                msSince(studyStart) / 1000.0);
 
-  // Auto against the grid: per held-out scene and tolerance E. A choice between the swept rungs
-  // is rendered and timed here (set "heldout-auto"); one on a rung is that rung's point.
+  // Auto against the grid: per held-out scene, tolerance E and outline tolerance. A choice
+  // between the swept rungs is rendered and timed here (set "heldout-auto"); one on a rung is
+  // that rung's point.
   HeldOut result;
-  int &cases = result.cases, &infeasible = result.infeasible, &withinE = result.withinE,
-      &withinTime = result.withinTime, &offGrid = result.offGrid;
-  double &autoTotal = result.autoTotal, &cheapestTotal = result.cheapestTotal;
-  std::vector<double>& ratios = result.ratios;
+  result.interior.outlineTolerance = kOutlineIgnored;
+  result.outline.outlineTolerance = kDefaultOutlineTolerancePx;
   std::vector<Point> heldoutAuto;
   std::ofstream autoCsv(out / "auto.csv");
   autoCsv << "scene,light,shininess,size,tolerance,auto_method,auto_tessellation,auto_predicted,"
              "auto_p99,auto_ms,cheapest_method,cheapest_tessellation,cheapest_p99,cheapest_ms,"
              "within_tolerance,time_ratio,light_distance,offset_x,offset_y,offset_z,scale,"
-             "auto_on_grid,seed,auto_sweep_ms,cheapest_sweep_ms\n";
+             "auto_on_grid,seed,auto_sweep_ms,cheapest_sweep_ms,outline_tolerance,"
+             "auto_outline_predicted_px,auto_outline_max_px,cheapest_outline_max_px,"
+             "within_outline\n";
   for (std::size_t k = 0; k < heldoutCases.size(); ++k) {
     const Case& c = heldoutCases[k];
     const Scene scene =
         buildScene(c, baseShape(c.scene), study.mesh(studyLadder(c.scene, quick)[0]));
     std::map<std::string, Point> measuredOffGrid;
-    for (double e : kTolerances) {
-      const AutoChoice choice =
-          chooseAutomatically(scene, c.size, c.size, {e, kOutlineIgnored}, model)[0];
-      const std::string chosenText = tessellationText(choice.shape);
-      const Point* picked = nullptr;
-      const Point* cheapest = nullptr;
-      for (std::size_t index : heldoutGrid[k]) {
-        const Point& p = heldout[index];
-        if (p.method == choice.method && tessellationText(p.shape) == chosenText) picked = &p;
-        if (p.error.p99 <= e && (!cheapest || p.ms < cheapest->ms)) cheapest = &p;
-      }
-      const bool onGrid = picked != nullptr;
-      if (!picked) {
-        const std::string key = std::string(toString(choice.method)) + "|" + chosenText;
-        auto found = measuredOffGrid.find(key);
-        if (found == measuredOffGrid.end()) {
-          found =
-              measuredOffGrid
-                  .emplace(key, study.measure("heldout-auto", c, choice.shape, choice.method, true))
-                  .first;
-          heldoutAuto.push_back(found->second);
+    for (AutoTally* tally : {&result.interior, &result.outline}) {
+      const double outlineTolerance = tally->outlineTolerance;
+      const auto meetsOutline = [&](const Point& p) {
+        return std::isinf(outlineTolerance) || p.outline.maxPx <= outlineTolerance;
+      };
+      for (double e : kTolerances) {
+        const AutoChoice choice =
+            chooseAutomatically(scene, c.size, c.size, {e, outlineTolerance}, model)[0];
+        const std::string chosenText = tessellationText(choice.shape);
+        const Point* picked = nullptr;
+        const Point* cheapest = nullptr;
+        for (std::size_t index : heldoutGrid[k]) {
+          const Point& p = heldout[index];
+          if (p.method == choice.method && tessellationText(p.shape) == chosenText) picked = &p;
+          if (p.error.p99 <= e && meetsOutline(p) && (!cheapest || p.ms < cheapest->ms))
+            cheapest = &p;
         }
-        picked = &found->second;
-        ++offGrid;
-      }
-      // The time ratio: the sweep picked the cheapest configuration within E; auto's choice and
-      // that one are then timed again in alternation (the same one: ratio 1 by definition).
-      double autoMs = picked->ms, cheapestMs = cheapest ? cheapest->ms : 0.0;
-      if (cheapest) {
-        const bool same =
-            picked->method == cheapest->method && chosenText == tessellationText(cheapest->shape);
-        if (same) {
-          cheapestMs = autoMs;
+        const bool onGrid = picked != nullptr;
+        if (!picked) {
+          const std::string key = std::string(toString(choice.method)) + "|" + chosenText;
+          auto found = measuredOffGrid.find(key);
+          if (found == measuredOffGrid.end()) {
+            found = measuredOffGrid
+                        .emplace(key, study.measure("heldout-auto", c, choice.shape, choice.method,
+                                                    true))
+                        .first;
+            heldoutAuto.push_back(found->second);
+          }
+          picked = &found->second;
+          ++tally->offGrid;
+        }
+        // The time ratio: the sweep picked the cheapest configuration that meets the figures;
+        // auto's choice and that one are then timed again in alternation (the same one: ratio 1
+        // by definition).
+        double autoMs = picked->ms, cheapestMs = cheapest ? cheapest->ms : 0.0;
+        if (cheapest) {
+          const bool same =
+              picked->method == cheapest->method && chosenText == tessellationText(cheapest->shape);
+          if (same) {
+            cheapestMs = autoMs;
+          } else {
+            std::tie(autoMs, cheapestMs) = study.timePair(c, choice.shape, choice.method,
+                                                          cheapest->shape, cheapest->method, 4);
+          }
+        }
+        const bool okE = picked->error.p99 <= e;
+        const bool okOutline = meetsOutline(*picked);
+        if (!cheapest) {
+          ++tally->infeasible;
         } else {
-          std::tie(autoMs, cheapestMs) =
-              study.timePair(c, choice.shape, choice.method, cheapest->shape, cheapest->method, 4);
+          ++tally->cases;
+          const double ratio = autoMs / cheapestMs;
+          tally->withinE += okE;
+          tally->withinOutline += okOutline;
+          tally->withinBoth += okE && okOutline;
+          tally->withinTime += ratio <= 1.15;
+          tally->ratios.push_back(ratio);
+          tally->autoTotal += autoMs;
+          tally->cheapestTotal += cheapestMs;
         }
+        char row[1024];
+        std::snprintf(
+            row, sizeof row,
+            "%s,%s,%g,%d,%g,%s,%s,%.2f,%.2f,%.4f,%s,%s,%.2f,%.4f,%d,%.3f,%.3f,%.3f,%.3f,%.3f,"
+            "%.3f,%d,%u,%.4f,%.4f,%s,%.4f,%.4f,%.4f,%d\n",
+            c.scene.c_str(), toString(c.light), c.shininess, c.size, e, toString(choice.method),
+            chosenText.c_str(), choice.predictedError, picked->error.p99, autoMs,
+            cheapest ? toString(cheapest->method) : "",
+            cheapest ? tessellationText(cheapest->shape).c_str() : "",
+            cheapest ? cheapest->error.p99 : 0.0, cheapestMs, cheapest ? int(okE) : -1,
+            cheapest ? autoMs / cheapestMs : 0.0, c.lightDistance, c.offset.x, c.offset.y,
+            c.offset.z, c.scale, onGrid ? 1 : 0, seed, picked->ms, cheapest ? cheapest->ms : 0.0,
+            std::isinf(outlineTolerance) ? "ignored" : "0.5", choice.predictedOutlinePx,
+            picked->outline.maxPx, cheapest ? cheapest->outline.maxPx : 0.0,
+            cheapest ? int(okOutline) : -1);
+        autoCsv << row;
       }
-      if (!cheapest) {
-        ++infeasible;
-      } else {
-        ++cases;
-        const bool ok = picked->error.p99 <= e;
-        const double ratio = autoMs / cheapestMs;
-        withinE += ok;
-        withinTime += ratio <= 1.15;
-        ratios.push_back(ratio);
-        autoTotal += autoMs;
-        cheapestTotal += cheapestMs;
-      }
-      char row[768];
-      std::snprintf(
-          row, sizeof row,
-          "%s,%s,%g,%d,%g,%s,%s,%.2f,%.2f,%.4f,%s,%s,%.2f,%.4f,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
-          "%d,%u,%.4f,%.4f\n",
-          c.scene.c_str(), toString(c.light), c.shininess, c.size, e, toString(choice.method),
-          chosenText.c_str(), choice.predictedError, picked->error.p99, autoMs,
-          cheapest ? toString(cheapest->method) : "",
-          cheapest ? tessellationText(cheapest->shape).c_str() : "",
-          cheapest ? cheapest->error.p99 : 0.0, cheapestMs,
-          cheapest ? int(picked->error.p99 <= e) : -1, cheapest ? autoMs / cheapestMs : 0.0,
-          c.lightDistance, c.offset.x, c.offset.y, c.offset.z, c.scale, onGrid ? 1 : 0, seed,
-          picked->ms, cheapest ? cheapest->ms : 0.0);
-      autoCsv << row;
     }
   }
   result.grid = std::move(heldout);
   result.offGridAuto = std::move(heldoutAuto);
   result.scenes = heldoutCases.size();
-  std::sort(ratios.begin(), ratios.end());
+  std::sort(result.interior.ratios.begin(), result.interior.ratios.end());
+  std::sort(result.outline.ratios.begin(), result.outline.ratios.end());
   return result;
 }
 

@@ -15,13 +15,23 @@
 
 namespace facet::study {
 
+// Auto's choices on the held-out scenes at one outline tolerance, against the cheapest swept
+// configuration that meets the same figures (interior p99 <= E and, unless the outline is
+// ignored, a measured outline gap <= the outline tolerance).
+struct AutoTally {
+  double outlineTolerance = 0.0;  // kOutlineIgnored: the interior figure alone
+  int cases = 0, infeasible = 0, withinE = 0, withinOutline = 0, withinBoth = 0, withinTime = 0,
+      offGrid = 0;
+  double autoTotal = 0.0, cheapestTotal = 0.0;  // ms
+  std::vector<double> ratios;                   // auto's ms over the cheapest, sorted
+};
+
 struct HeldOut {
   std::vector<Point> grid;         // every swept configuration of every held-out scene
   std::vector<Point> offGridAuto;  // choices between the swept rungs, rendered and timed
   std::size_t scenes = 0;
-  int cases = 0, infeasible = 0, withinE = 0, withinTime = 0, offGrid = 0;
-  double autoTotal = 0.0, cheapestTotal = 0.0;  // ms
-  std::vector<double> ratios;                   // auto's ms over the cheapest within E, sorted
+  AutoTally interior;  // the outline ignored (the calibration's own figure)
+  AutoTally outline;   // the default outline tolerance (what `facet --method auto` does)
 };
 
 HeldOut heldOutProof(Study& study, const AutoModel& model, bool quick, std::uint32_t seed,

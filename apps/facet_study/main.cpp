@@ -5,8 +5,9 @@
 // and its proof on held-out scenes. Writes CSV and JSON of every point into --out.
 //
 // usage: facet_study --out DIR [--model-source FILE] [--peer FILE] [--quick] [--frames N]
-//                    [--heldout-seed N]
+//                    [--heldout-seed N] [--models DIR]
 //        facet_study --out DIR --outline-cases SCENE.json [--outline-size N]
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "facet/errors.hpp"
 #include "heldout.hpp"
 #include "measure.hpp"
+#include "meshes.hpp"
 #include "model_fit.hpp"
 #include "outline_cases.hpp"
 #include "outputs.hpp"
@@ -32,6 +34,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::string tallyJson(const AutoTally& t) {
+  char text[768];
+  std::snprintf(text, sizeof text,
+                "{\"outline_tolerance\": %s, \"cases\": %d, \"infeasible\": %d, "
+                "\"within_tolerance\": %d, \"within_outline\": %d, \"within_both\": %d, "
+                "\"within_15_percent\": %d, \"off_grid\": %d, \"total_time_ratio\": %.4f, "
+                "\"median_time_ratio\": %.4f, \"max_time_ratio\": %.4f}",
+                std::isinf(t.outlineTolerance) ? "null" : "0.5", t.cases, t.infeasible, t.withinE,
+                t.withinOutline, t.withinBoth, t.withinTime, t.offGrid,
+                t.cheapestTotal > 0.0 ? t.autoTotal / t.cheapestTotal : 0.0, median(t.ratios),
+                t.ratios.empty() ? 0.0 : t.ratios.back());
+  return text;
+}
+
 int run(int argc, char** argv) {
   fs::path out;
   std::optional<fs::path> modelSource, peerFile;
@@ -40,6 +56,7 @@ int run(int argc, char** argv) {
   std::uint32_t heldoutSeed = 161803;  // the held-out draw of the published figures
   std::optional<fs::path> outlineScene;
   int outlineSize = 1024;
+  fs::path models = "tests/data/gltf/sample-models";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&]() -> std::string {
@@ -60,12 +77,14 @@ int run(int argc, char** argv) {
       heldoutSeed = static_cast<std::uint32_t>(cli::parseInteger(arg, next(), 0, 0xffffffffLL));
     } else if (arg == "--outline-cases") {
       outlineScene = next();
+    } else if (arg == "--models") {
+      models = next();
     } else if (arg == "--outline-size") {
       outlineSize = static_cast<int>(cli::parseInteger(arg, next(), 16, 4096));
     } else if (arg == "-h" || arg == "--help") {
       std::puts(
           "usage: facet_study --out DIR [--model-source FILE.inc] [--peer FILE.jsonl] [--quick]"
-          " [--frames N] [--heldout-seed N]\n"
+          " [--frames N] [--heldout-seed N] [--models DIR]\n"
           "       facet_study --out DIR --outline-cases SCENE.json [--outline-size N]\n"
           "exit status: 0 done, 1 Vulkan/device failure, 2 bad input, 5 out of memory; the same "
           "in every Facet tool (README.md, \"Exit status\")");
@@ -93,6 +112,14 @@ int run(int argc, char** argv) {
   std::fprintf(stderr, "facet_study: sizes swept (%.0f s)\n", msSince(studyStart) / 1000.0);
   std::vector<Point> map = stabilityMap(study, quick);
   std::fprintf(stderr, "facet_study: stability map done (%.0f s)\n", msSince(studyStart) / 1000.0);
+  std::vector<Point> samples = samplesSweep(study, quick);
+  std::fprintf(stderr, "facet_study: samples swept (%.0f s)\n", msSince(studyStart) / 1000.0);
+  std::vector<Point> clamp = clampSweep(study, quick);
+  std::fprintf(stderr, "facet_study: vertex-clamped Gouraud swept (%.0f s)\n",
+               msSince(studyStart) / 1000.0);
+  const MeshStudy meshes = meshSweep(study, quick, models, out);
+  std::fprintf(stderr, "facet_study: meshes: %d/%d object cases within E (%.0f s)\n",
+               meshes.withinE, meshes.cases, msSince(studyStart) / 1000.0);
 
   // 4. Fit the automatic choice's model on the training and size sweeps.
   std::vector<Point> fitPoints = train;
@@ -104,6 +131,8 @@ int run(int argc, char** argv) {
   setZ(train);
   setZ(sizes);
   setZ(map);
+  setZ(samples);
+  setZ(clamp);
   {
     std::ofstream json(out / "auto_model.json");
     json << toJson(fit.model) << '\n';
@@ -127,6 +156,8 @@ int run(int argc, char** argv) {
   all.insert(all.end(), heldout.grid.begin(), heldout.grid.end());
   all.insert(all.end(), heldout.offGridAuto.begin(), heldout.offGridAuto.end());
   all.insert(all.end(), peerPoints.begin(), peerPoints.end());
+  all.insert(all.end(), samples.begin(), samples.end());
+  all.insert(all.end(), clamp.begin(), clamp.end());
   writeTable(out, "points", all);
   writeTable(out, "map", map);
 
@@ -140,24 +171,28 @@ int run(int argc, char** argv) {
           << ", \"training_within_tolerance\": " << fit.withinE
           << ", \"training_predicted_cost_ratio\": " << fit.costRatio << "},\n"
           << "  \"study_s\": " << msSince(studyStart) / 1000.0 << ",\n"
-          << "  \"auto\": {\"cases\": " << heldout.cases
-          << ", \"infeasible\": " << heldout.infeasible
-          << ", \"within_tolerance\": " << heldout.withinE
-          << ", \"within_15_percent\": " << heldout.withinTime
-          << ", \"off_grid\": " << heldout.offGrid << ", \"heldout_seed\": " << heldoutSeed
-          << ", \"heldout_scenes\": " << heldout.scenes
-          << ", \"calibration_renders\": " << fit.renders << ", \"total_time_ratio\": "
-          << (heldout.cheapestTotal > 0.0 ? heldout.autoTotal / heldout.cheapestTotal : 0.0)
-          << ", \"median_time_ratio\": " << median(heldout.ratios)
-          << ", \"max_time_ratio\": " << (heldout.ratios.empty() ? 0.0 : heldout.ratios.back())
-          << "},\n"
+          << "  \"outline_s\": " << study.outlineMs / 1000.0 << ",\n"
+          << "  \"heldout_seed\": " << heldoutSeed << ",\n"
+          << "  \"heldout_scenes\": " << heldout.scenes << ",\n"
+          << "  \"calibration_renders\": " << fit.renders << ",\n"
+          << "  \"auto\": " << tallyJson(heldout.interior) << ",\n"
+          << "  \"auto_outline\": " << tallyJson(heldout.outline) << ",\n"
+          << "  \"meshes\": {\"cases\": " << meshes.cases
+          << ", \"within_tolerance\": " << meshes.withinE << ", \"auto_ms\": " << meshes.autoTotal
+          << ", \"cheapest_ms\": " << meshes.cheapestTotal << "},\n"
           << "  \"peer\": [\n  " << peer.json << "\n  ]\n}\n";
-  std::fprintf(stderr,
-               "facet_study: %zu points in %.0f s (ray casts %.0f s); auto: %d/%d held-out cases "
-               "within E, %d/%d within 15%% of the cheapest; %d infeasible\n",
+  std::fprintf(stderr, "facet_study: %zu points in %.0f s (ray casts %.0f s, outlines %.0f s)\n",
                all.size() + map.size(), msSince(studyStart) / 1000.0, study.rayCastMs / 1000.0,
-               heldout.withinE, heldout.cases, heldout.withinTime, heldout.cases,
-               heldout.infeasible);
+               study.outlineMs / 1000.0);
+  for (const AutoTally* tally : {&heldout.interior, &heldout.outline}) {
+    std::fprintf(stderr,
+                 "facet_study: auto (outline %s): %d/%d held-out cases within E, %d/%d within the "
+                 "outline tolerance, %d/%d both, %d/%d within 15%% of the cheapest; %d "
+                 "infeasible\n",
+                 std::isinf(tally->outlineTolerance) ? "ignored" : "0.5 px", tally->withinE,
+                 tally->cases, tally->withinOutline, tally->cases, tally->withinBoth, tally->cases,
+                 tally->withinTime, tally->cases, tally->infeasible);
+  }
   return 0;
 }
 

@@ -2,6 +2,7 @@
 #include "measure.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "auto/tessellation_ladder.hpp"
@@ -9,6 +10,17 @@
 namespace facet::study {
 
 namespace {
+
+// The p99 of a list of per-pixel errors (the 99th percentile, nearest rank), -1 when empty.
+double percentile99(std::vector<double>& v) {
+  if (v.empty()) return -1.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(v.size())) - 1.0)];
+}
+
+double eightBit(double linear) {
+  return std::round(std::clamp(linear, 0.0, 1.0) * 255.0);
+}
 
 double peakBlue(const Image& image) {
   double peak = 0.0;
@@ -64,6 +76,54 @@ const oracle::RayCastImage& Study::truth(const Case& c, const Scene& scene) {
   return image;
 }
 
+const OutlineMeasure& Study::outline(const Case& c, const Scene& scene) {
+  char geometry[256];
+  std::snprintf(geometry, sizeof geometry, "%s|%d|%g,%g,%g|%g|%g", c.scene.c_str(), c.size,
+                c.offset.x, c.offset.y, c.offset.z, c.scale, c.cameraDistance);
+  const std::string key = std::string(geometry) + "|" + tessellationText(scene.objects[0].shape);
+  auto found = outlines.find(key);
+  if (found != outlines.end()) return found->second;
+  const auto start = Clock::now();
+  // The teapot's truth is Newton on its patches: a quarter of the directions keeps the cost of a
+  // measurement near the sphere's (the gap varies slowly along the outline).
+  const int directions = c.scene == "teapot" ? 512 : 2048;
+  const OutlineMeasure& measured = outlines[key] =
+      measureOutline(scene, 0, c.size, c.size, directions, &truthOutlines[geometry]);
+  outlineMs += msSince(start);
+  return measured;
+}
+
+const Study::EdgeTruth& Study::edgeTruth(const Case& c, const Scene& scene, int supersampling) {
+  const std::string key = caseKey(c) + "|x" + std::to_string(supersampling);
+  auto found = edgeTruths.find(key);
+  if (found != edgeTruths.end()) return found->second;
+  const auto start = Clock::now();
+  const int k = supersampling;
+  EdgeTruth truth;
+  {
+    // Each pixel's k x k sub-pixel ray centres are those of the pixels of a k-times larger image.
+    const oracle::RayCastImage fine = oracle::rayCast(scene, c.size * k, c.size * k);
+    const std::size_t pixels = static_cast<std::size_t>(c.size) * static_cast<std::size_t>(c.size);
+    truth.color.assign(pixels, glm::dvec3(0.0));
+    truth.coverage.assign(pixels, 0.0f);
+    for (int y = 0; y < fine.height; ++y) {
+      for (int x = 0; x < fine.width; ++x) {
+        const std::size_t from = fine.index(x, y);
+        const std::size_t to = static_cast<std::size_t>(y / k) * static_cast<std::size_t>(c.size) +
+                               static_cast<std::size_t>(x / k);
+        truth.color[to] += glm::dvec3(fine.color[from]);
+        if (fine.objectId[from] >= 0) truth.coverage[to] += 1.0f;
+      }
+    }
+    for (std::size_t p = 0; p < pixels; ++p) {
+      truth.color[p] /= double(k * k);
+      truth.coverage[p] /= float(k * k);
+    }
+  }
+  rayCastMs += msSince(start);
+  return edgeTruths[key] = std::move(truth);
+}
+
 std::pair<double, double> Study::timePair(const Case& c, const Shape& shapeA, ShadingMethod methodA,
                                           const Shape& shapeB, ShadingMethod methodB, int rounds) {
   const Scene a = buildScene(c, shapeA, mesh(shapeA));
@@ -92,16 +152,19 @@ std::pair<double, double> Study::timePair(const Case& c, const Shape& shapeA, Sh
 }
 
 Point Study::measure(const std::string& set, const Case& c, const Shape& shape,
-                     ShadingMethod method, bool timed, Image* keep) {
-  const Scene scene = buildScene(c, shape, mesh(shape));
+                     ShadingMethod method, bool timed, Image* keep, const Variant& variant) {
+  Scene scene = buildScene(c, shape, mesh(shape));
+  scene.gouraudClamp = variant.clamp;
   Point point;
   point.set = set;
   point.c = c;
   point.method = method;
   point.shape = shape;
+  point.variant = variant;
   RenderSettings settings;
   settings.width = settings.height = c.size;
   settings.method = method;
+  settings.samples = variant.samples;
   const Image image = renderer.render(scene, settings);
   point.pipelineMs = renderer.lastFrameStats().pipelineCreationMs;
   point.triangles = renderer.lastFrameStats().triangles;
@@ -119,6 +182,46 @@ Point Study::measure(const std::string& set, const Case& c, const Shape& shape,
   }
   const oracle::RayCastImage& t = truth(c, scene);
   point.error = oracle::measureError(image, t, kBackground, 0);
+  {
+    std::vector<double> covered;
+    double sum = 0.0;
+    for (std::size_t p = 0; p < t.color.size(); ++p) {
+      const bool actual = image.bytes[4 * p + 3] != 0;  // the background's alpha is 0
+      if (!actual && t.objectId[p] < 0) continue;
+      double worst = 0.0;
+      for (int ch = 0; ch < 3; ++ch) {
+        const double truth = t.objectId[p] < 0 ? double(kBackground[ch]) : t.color[p][ch];
+        worst = std::max(worst, std::abs(double(image.bytes[4 * p + static_cast<std::size_t>(ch)]) -
+                                         eightBit(truth)));
+      }
+      covered.push_back(worst);
+      sum += worst;
+    }
+    point.coveredMean = covered.empty() ? 0.0 : sum / static_cast<double>(covered.size());
+    point.coveredP99 = percentile99(covered);
+  }
+  point.outline = outline(c, scene);
+  if (variant.edgeSupersampling > 0) {
+    const EdgeTruth& fine = edgeTruth(c, scene, variant.edgeSupersampling);
+    std::vector<double> errors;
+    double sum = 0.0;
+    for (std::size_t p = 0; p < fine.coverage.size(); ++p) {
+      if (fine.coverage[p] <= 0.0f || fine.coverage[p] >= 1.0f) continue;
+      double worst = 0.0;
+      for (int ch = 0; ch < 3; ++ch) {
+        worst = std::max(worst, std::abs(double(image.bytes[4 * p + static_cast<std::size_t>(ch)]) -
+                                         eightBit(fine.color[p][ch])));
+      }
+      errors.push_back(worst);
+      sum += worst;
+    }
+    point.edge.pixels = static_cast<long>(errors.size());
+    if (!errors.empty()) {
+      point.edge.mean = sum / static_cast<double>(errors.size());
+      point.edge.max = *std::max_element(errors.begin(), errors.end());
+      point.edge.p99 = percentile99(errors);
+    }
+  }
   point.features = features(c, scene);
   point.peakActual = peakBlue(image);
   for (std::size_t p = 0; p < t.color.size(); ++p) {

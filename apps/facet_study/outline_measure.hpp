@@ -4,14 +4,19 @@
 // evenly spaced in angle: the mesh's outer outline is the farthest point of the ray inside a
 // projected triangle (exact, in the renderer's continuous screen coordinates), the truth's the
 // farthest point whose pixel ray meets the true surface (oracle::intersectShape; a scan inwards
-// by 1/4 pixel from beyond the mesh's, then bisection to 1e-4 pixel). The outer outline only: a
-// torus's hole, or a teapot's handle seen through, are not measured.
+// by 1/4 pixel from beyond the mesh's, then bisection to 1e-4 pixel). The gap is the distance
+// between the two points times |cos| of the angle between the ray and the true outline's normal
+// there (from the neighbouring directions' points): the distance across the outline, not along
+// the ray, which on a spout or a handle, whose outline runs nearly along the ray, would be many
+// times the distance across it. (On a circle seen from its centre the factor is 1.) The outer
+// outline only: a torus's hole, or a teapot's handle seen through, are not measured.
 //
 // Header-only so that tests/unit/auto_outline_test.cpp measures with the same code as the study.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -29,8 +34,13 @@ struct OutlineMeasure {
   int directions = 0;
 };
 
+// `truthCache` (optional): the true outline's distance per direction for this object where it
+// lies on screen. The truth does not depend on the mesh, so the study measures every tessellation
+// of one placement against one search: an empty vector is filled (NaN where a direction was not
+// searched), a filled one of `directions` entries is read and completed.
 inline OutlineMeasure measureOutline(const Scene& scene, std::size_t objectIndex, int width,
-                                     int height, int directions = 2048) {
+                                     int height, int directions = 2048,
+                                     std::vector<double>* truthCache = nullptr) {
   OutlineMeasure out;
   const Object& object = scene.objects.at(objectIndex);
   if (!object.mesh || object.mesh->indices.size() < 3) return out;
@@ -63,12 +73,19 @@ inline OutlineMeasure measureOutline(const Scene& scene, std::size_t objectIndex
     return !oracle::intersectShape(object.shape, origin, end - origin, 0.0, 1.0).empty();
   };
 
-  std::vector<double> gaps;
-  gaps.reserve(static_cast<std::size_t>(directions));
-  double sum = 0.0;
-  for (int k = 0; k < directions; ++k) {
+  if (truthCache && truthCache->size() != static_cast<std::size_t>(directions))
+    truthCache->assign(static_cast<std::size_t>(directions),
+                       std::numeric_limits<double>::quiet_NaN());
+
+  // Per direction: the mesh's outline (meshT) and the truth's (truthT), -1 where there is none.
+  std::vector<double> meshTs(static_cast<std::size_t>(directions), -1.0);
+  std::vector<double> truthTs(static_cast<std::size_t>(directions), -1.0);
+  const auto direction = [&](int k) {
     const double angle = 2.0 * std::numbers::pi * (k + 0.5) / directions;
-    const glm::dvec2 d(std::cos(angle), std::sin(angle));
+    return glm::dvec2(std::cos(angle), std::sin(angle));
+  };
+  for (int k = 0; k < directions; ++k) {
+    const glm::dvec2 d = direction(k);
     // The mesh: the farthest t at which centre + t d lies in a projected triangle (Cyrus-Beck).
     double meshT = -1.0;
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -97,19 +114,53 @@ inline OutlineMeasure measureOutline(const Scene& scene, std::size_t objectIndex
       if (enter <= leave && leave < 1e300) meshT = std::max(meshT, leave);
     }
     if (meshT < 0.0) continue;
-    // The truth: from beyond the mesh's outline inwards by 1/4 pixel to the first hit, then
-    // bisection between that hit and the miss before it.
-    double miss = meshT * 1.25 + 8.0;
-    while (hits(centre + miss * d)) miss *= 1.5;
-    double hit = miss;
-    while (hit > 0.0 && !hits(centre + hit * d)) hit -= 0.25;
-    if (hit <= 0.0) continue;
-    double outside = hit + 0.25;
-    for (int i = 0; i < 40 && outside - hit > 1e-4; ++i) {
-      const double mid = 0.5 * (hit + outside);
-      (hits(centre + mid * d) ? hit : outside) = mid;
+    double hit = truthCache ? (*truthCache)[static_cast<std::size_t>(k)]
+                            : std::numeric_limits<double>::quiet_NaN();
+    if (std::isnan(hit)) {
+      // The truth: from beyond the mesh's outline inwards by 1/4 pixel to the first hit, then
+      // bisection between that hit and the miss before it (-1: the ray meets no surface).
+      double miss = meshT * 1.25 + 8.0;
+      while (hits(centre + miss * d)) miss *= 1.5;
+      hit = miss;
+      while (hit > 0.0 && !hits(centre + hit * d)) hit -= 0.25;
+      if (hit > 0.0) {
+        double outside = hit + 0.25;
+        for (int i = 0; i < 40 && outside - hit > 1e-4; ++i) {
+          const double mid = 0.5 * (hit + outside);
+          (hits(centre + mid * d) ? hit : outside) = mid;
+        }
+      } else {
+        hit = -1.0;
+      }
+      if (truthCache) (*truthCache)[static_cast<std::size_t>(k)] = hit;
     }
-    const double gap = hit - meshT;
+    if (hit <= 0.0) continue;
+    meshTs[static_cast<std::size_t>(k)] = meshT;
+    truthTs[static_cast<std::size_t>(k)] = hit;
+  }
+  std::vector<double> gaps;
+  gaps.reserve(static_cast<std::size_t>(directions));
+  double sum = 0.0;
+  const auto truthPoint = [&](int k, glm::dvec2& q) {
+    const int wrapped = (k + directions) % directions;
+    const double t = truthTs[static_cast<std::size_t>(wrapped)];
+    if (t <= 0.0) return false;
+    q = centre + t * direction(wrapped);
+    return true;
+  };
+  for (int k = 0; k < directions; ++k) {
+    glm::dvec2 here, before, after;
+    if (!truthPoint(k, here)) continue;
+    const bool hasBefore = truthPoint(k - 1, before), hasAfter = truthPoint(k + 1, after);
+    // The true outline's tangent from its neighbours (one-sided where one is missing).
+    const glm::dvec2 tangent = (hasAfter ? after : here) - (hasBefore ? before : here);
+    double across = 1.0;
+    if (glm::length(tangent) > 0.0) {
+      const glm::dvec2 normal = glm::normalize(glm::dvec2(-tangent.y, tangent.x));
+      across = std::abs(glm::dot(normal, direction(k)));
+    }
+    const double gap =
+        (truthTs[static_cast<std::size_t>(k)] - meshTs[static_cast<std::size_t>(k)]) * across;
     gaps.push_back(std::abs(gap));
     sum += gap;
   }

@@ -18,17 +18,19 @@ const char* kCsvHeader =
     "tessellation,triangles,ms,gpu_ms,pipeline_ms,mean,rmse,p99,max,share_over_2,"
     "p99_r,p99_g,p99_b,interior_pixels,silhouette_pixels,coverage_mismatch,silhouette_mean,"
     "silhouette_p99,silhouette_share_over_2,normal_turn,light_turn,view_turn,spot_sharpness,"
-    "screen_radius_px,edge_px,estimate,z,peak_truth,peak_actual";
+    "screen_radius_px,edge_px,estimate,z,peak_truth,peak_actual,samples,gouraud_clamp,covered_mean,"
+    "covered_p99,outline_predicted_px,outline_max_px,outline_p99_px,outline_mean_px,edge_pixels,"
+    "edge_mean,edge_p99,edge_max";
 
 std::string csvRow(const Point& p) {
-  char row[1024];
+  char row[1536];
   const auto& e = p.error;
   const auto& f = p.features;
   std::snprintf(
       row, sizeof row,
       "%s,%s,%s,%g,%g,%d,%g,%g,%g,%s,%s,%llu,%.4f,%.4f,%.2f,%.4f,%.4f,%.2f,%.2f,%.5f,"
       "%.2f,%.2f,%.2f,%ld,%ld,%ld,%.4f,%.2f,%.5f,%.6g,%.6g,%.6g,%g,%.2f,%.4f,%.2f,%.6g,%.2f,"
-      "%.0f",
+      "%.0f,%d,%s,%.4f,%.2f,%.4f,%.4f,%.4f,%.4f,%ld,%.4f,%.2f,%.2f",
       p.set.c_str(), p.c.scene.c_str(), p.c.lectureLight ? "lecture" : toString(p.c.light),
       p.c.lightDistance, p.c.shininess, p.c.size, p.c.offset.x, p.c.scale, p.c.cameraDistance,
       toString(p.method), tessellationText(p.shape).c_str(),
@@ -37,7 +39,10 @@ std::string csvRow(const Point& p) {
       e.interiorPixels, e.silhouettePixels, e.coverageMismatch, e.silhouetteMean, e.silhouetteP99,
       e.silhouetteShareOver2, f.normalTurn, f.lightTurn, f.viewTurn, f.spotSharpness,
       f.screenRadiusPx, f.edgePx, f.estimatedP99[static_cast<std::size_t>(p.method)], p.z,
-      p.peakTruth, p.peakActual);
+      p.peakTruth, p.peakActual, p.variant.samples,
+      p.method == ShadingMethod::Gouraud ? toString(p.variant.clamp) : "", p.coveredMean,
+      p.coveredP99, f.outlinePx, p.outline.maxPx, p.outline.p99Px, p.outline.meanPx, p.edge.pixels,
+      p.edge.mean, p.edge.p99, p.edge.max);
   return row;
 }
 

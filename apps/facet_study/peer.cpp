@@ -105,6 +105,20 @@ PeerComparison comparePeer(Study& study, const std::vector<PeerRun>& runs) {
                   facetPoint.error.max);
     json << row;
     out.facet.push_back(facetPoint);
+    if (run.method == ShadingMethod::Gouraud) {
+      // The fixed-function rule beside it: each vertex colour clamped before interpolation.
+      Variant vertex;
+      vertex.clamp = GouraudClamp::Vertex;
+      Point clamped = study.measure("peer-facet", c, shape, run.method, true, nullptr, vertex);
+      std::snprintf(row, sizeof row,
+                    ",\n  {\"method\":\"gouraud\",\"gouraud_clamp\":\"vertex\",\"size\":%d,"
+                    "\"segments\":%d,\"facet_ms\":%.4f,\"facet_p99\":%.2f,\"facet_mean\":%.4f,"
+                    "\"facet_max\":%.1f}",
+                    c.size, shape.segments, clamped.ms, clamped.error.p99, clamped.error.mean,
+                    clamped.error.max);
+      json << row;
+      out.facet.push_back(std::move(clamped));
+    }
   }
   out.json = json.str();
   return out;

@@ -95,4 +95,57 @@ std::vector<Point> stabilityMap(Study& study, bool quick) {
   return map;
 }
 
+std::vector<Point> samplesSweep(Study& study, bool quick) {
+  std::vector<Point> points;
+  for (const std::string scene : {"sphere", "torus", "teapot"}) {
+    Case c;
+    c.scene = scene;
+    c.size = quick ? 64 : 256;
+    c.shininess = scene == "sphere" ? 100.0 : 40.0;
+    c.lectureLight = scene == "sphere";
+    Variant variant;
+    variant.edgeSupersampling = quick ? 4 : 8;
+    for (const Shape& shape : studyLadder(scene, quick)) {
+      for (ShadingMethod method : kMethods) {
+        for (int samples : {1, 4}) {
+          variant.samples = samples;
+          points.push_back(study.measure("samples", c, shape, method, true, nullptr, variant));
+        }
+      }
+    }
+  }
+  return points;
+}
+
+std::vector<Point> clampSweep(Study& study, bool quick) {
+  std::vector<Point> points;
+  Variant vertex;
+  vertex.clamp = GouraudClamp::Vertex;
+  for (const std::string scene : kScenes) {
+    for (LightPlacement light : kPlacements) {
+      for (double shininess : quick ? std::vector<double>{10} : std::vector<double>{10, 160}) {
+        Case c;
+        c.scene = scene;
+        c.light = light;
+        c.shininess = shininess;
+        c.size = quick ? 96 : 256;
+        c.lectureLight = scene == "sphere" && light == LightPlacement::PointNear;
+        for (const Shape& shape : studyLadder(scene, quick))
+          points.push_back(
+              study.measure("clamp", c, shape, ShadingMethod::Gouraud, true, nullptr, vertex));
+      }
+    }
+  }
+  // The lecture sphere at 512 x 512, as in the size sweep (the first panel of the charts).
+  Case lecture;
+  lecture.scene = "sphere";
+  lecture.lectureLight = true;
+  lecture.shininess = 100.0;
+  lecture.size = quick ? 128 : 512;
+  for (const Shape& shape : studyLadder("sphere", quick))
+    points.push_back(
+        study.measure("clamp", lecture, shape, ShadingMethod::Gouraud, true, nullptr, vertex));
+  return points;
+}
+
 }  // namespace facet::study

@@ -514,6 +514,7 @@ int run(int argc, char** argv) {
   long long presented = 0;
   long long skipped = 0;
   double lastTitle = -1.0;
+  std::string lastStatus;
   std::string title;
   while (!viewer.quit && glfwWindowShouldClose(window.handle) != GLFW_TRUE) {
     glfwPollEvents();
@@ -540,19 +541,22 @@ int run(int argc, char** argv) {
     if (script) script->frameDone();
     if (options.maxFrames > 0 && presented >= options.maxFrames) break;
 
+    // The figures refresh four times a second; a change of state (a key, a script step) shows
+    // in the title at once, so the title never names a method or light that is no longer drawn.
     const double now = glfwGetTime();
-    if (now - lastTitle > 0.25) {
+    std::string line = viewer.controls.status();
+    if (now - lastTitle > 0.25 || line != lastStatus) {
       lastTitle = now;
       char figures[128];
       std::snprintf(figures, sizeof figures, " | %.1f ms (median), %.0f fps | %s triangles",
                     clock.medianMs(), clock.framesPerSecond(),
                     withThousands(viewer.controls.triangleCount()).c_str());
-      const std::string line = viewer.controls.status();
       // The tessellation level goes last, after the figures.
       const std::size_t tess = line.rfind(" | tess ");
       title = "facet_view: " + line.substr(0, tess) + figures +
               (tess == std::string::npos ? "" : line.substr(tess)) + " | h: help";
       glfwSetWindowTitle(window.handle, title.c_str());
+      lastStatus = std::move(line);
     }
   }
   presenter.waitIdle();

@@ -56,7 +56,8 @@ facet_cli_test(BadTolerance 2 "--tolerance = -1" --method auto --tolerance -1)
 # The study tool end to end on a cut-down sweep (the full one is scripts/study.sh).
 if(TARGET facet_study)
   add_test(NAME study.QuickSweepRuns
-           COMMAND facet_study --quick --frames 2 --out ${CMAKE_CURRENT_BINARY_DIR}/study-quick)
+           COMMAND facet_study --quick --frames 2 --out ${CMAKE_CURRENT_BINARY_DIR}/study-quick
+                   --models ${PROJECT_SOURCE_DIR}/tests/data/gltf/sample-models)
 endif()
 
 # The image module (docs/ARCHITECTURE.md, "Image module"; all formats but 8-bit PNG): a missing
