@@ -32,7 +32,12 @@ build/release/apps/facet_study/facet_study --out "$out" --peer "$peer" \
   --model-source engine/src/auto/fitted_model.inc "$@"
 /usr/bin/python3 scripts/study_charts.py "$out"
 scripts/build.sh release >/dev/null
-# The outline cases of docs/STUDY.md (the lecture sphere at 1024 x 1024, E in {2, 4, 8, 16}, the
-# outline ignored and at 0.5 px), with the model just rebuilt in.
+# The outline cases of docs/STUDY.md (E in {2, 4, 8, 16}, the outline ignored and at 0.5 px; the
+# lecture sphere at 1024 x 1024, the torus and the teapot in the lecture's light at 512 x 512),
+# with the model just rebuilt in.
 build/release/apps/facet_study/facet_study --out "$out" --outline-cases scenes/lecture_sphere.json
+for scene in lecture_torus lecture_teapot; do
+  build/release/apps/facet_study/facet_study --out "$out" --outline-cases "scenes/$scene.json" \
+    --outline-size 512
+done
 echo "study: docs/study regenerated in $(($(date +%s) - start)) s"

@@ -53,7 +53,7 @@ int run(int argc, char** argv) {
   std::optional<fs::path> modelSource, peerFile;
   bool quick = false;
   int frames = 7;
-  std::uint32_t heldoutSeed = 161803;  // the held-out draw of the published figures
+  std::uint32_t heldoutSeed = 57721;  // the held-out draw of the published figures
   std::optional<fs::path> outlineScene;
   int outlineSize = 1024;
   fs::path models = "tests/data/gltf/sample-models";

@@ -23,7 +23,7 @@ int runOutlineCases(const std::filesystem::path& scenePath, int size,
   const Scene original = loadSceneFile(scenePath);
   Renderer renderer;
   const oracle::RayCastImage truth = oracle::rayCast(original, size, size);
-  std::ofstream csv(out / "outline_cases.csv");
+  std::ofstream csv(out / ("outline_cases-" + scenePath.stem().string() + ".csv"));
   const char* header =
       "scene,size,tolerance,outline_tolerance,object,method,tessellation,triangles,"
       "predicted_p99,predicted_outline_px,measured_p99,measured_outline_max_px,"

@@ -4,7 +4,8 @@
 // evenly spaced in angle: the mesh's outer outline is the farthest point of the ray inside a
 // projected triangle (exact, in the renderer's continuous screen coordinates), the truth's the
 // farthest point whose pixel ray meets the true surface (oracle::intersectShape; a scan inwards
-// by 1/4 pixel from beyond the mesh's, then bisection to 1e-4 pixel). The gap is the distance
+// from beyond the mesh's by whole pixels, then by 1/4 pixel within the last one, then bisection
+// to 1e-4 pixel). The gap is the distance
 // between the two points times |cos| of the angle between the ray and the true outline's normal
 // there (from the neighbouring directions' points): the distance across the outline, not along
 // the ray, which on a spout or a handle, whose outline runs nearly along the ray, would be many
@@ -34,10 +35,11 @@ struct OutlineMeasure {
   int directions = 0;
 };
 
-// `truthCache` (optional): the true outline's distance per direction for this object where it
-// lies on screen. The truth does not depend on the mesh, so the study measures every tessellation
-// of one placement against one search: an empty vector is filled (NaN where a direction was not
-// searched), a filled one of `directions` entries is read and completed.
+// `truthCache` (optional): per direction, the true outline's distance and the distance its
+// search began at, for this object where it lies on screen. The truth does not depend on the
+// mesh, so the study measures every tessellation of one placement against searches made once: a
+// direction is searched again only where this mesh asks to begin farther out (a finer spout can
+// reach beyond where a coarse one began the search), and the farther start's result is kept.
 inline OutlineMeasure measureOutline(const Scene& scene, std::size_t objectIndex, int width,
                                      int height, int directions = 2048,
                                      std::vector<double>* truthCache = nullptr) {
@@ -73,9 +75,8 @@ inline OutlineMeasure measureOutline(const Scene& scene, std::size_t objectIndex
     return !oracle::intersectShape(object.shape, origin, end - origin, 0.0, 1.0).empty();
   };
 
-  if (truthCache && truthCache->size() != static_cast<std::size_t>(directions))
-    truthCache->assign(static_cast<std::size_t>(directions),
-                       std::numeric_limits<double>::quiet_NaN());
+  if (truthCache && truthCache->size() != 2 * static_cast<std::size_t>(directions))
+    truthCache->assign(2 * static_cast<std::size_t>(directions), -1.0);
 
   // Per direction: the mesh's outline (meshT) and the truth's (truthT), -1 where there is none.
   std::vector<double> meshTs(static_cast<std::size_t>(directions), -1.0);
@@ -114,16 +115,29 @@ inline OutlineMeasure measureOutline(const Scene& scene, std::size_t objectIndex
       if (enter <= leave && leave < 1e300) meshT = std::max(meshT, leave);
     }
     if (meshT < 0.0) continue;
-    double hit = truthCache ? (*truthCache)[static_cast<std::size_t>(k)]
-                            : std::numeric_limits<double>::quiet_NaN();
-    if (std::isnan(hit)) {
-      // The truth: from beyond the mesh's outline inwards by 1/4 pixel to the first hit, then
-      // bisection between that hit and the miss before it (-1: the ray meets no surface).
-      double miss = meshT * 1.25 + 8.0;
+    // The truth: from beyond the mesh's outline inwards to the first hit, then
+    // bisection between that hit and the miss before it (-1: the ray meets no surface).
+    const double begin = meshT * 1.25 + 8.0;
+    const std::size_t slot = 2 * static_cast<std::size_t>(k);
+    double hit = -1.0;
+    if (truthCache && (*truthCache)[slot + 1] >= begin) {
+      hit = (*truthCache)[slot];
+    } else {
+      // A search that is kept begins farther out, so that finer meshes of the placement rarely
+      // need another; the scan goes by whole pixels, then by quarters within the last one.
+      const double start = truthCache ? meshT * 1.5 + 16.0 : begin;
+      double miss = start;
       while (hits(centre + miss * d)) miss *= 1.5;
       hit = miss;
-      while (hit > 0.0 && !hits(centre + hit * d)) hit -= 0.25;
+      while (hit > 0.0 && !hits(centre + hit * d)) hit -= 1.0;
       if (hit > 0.0) {
+        const double coarse = hit;
+        for (double fine = coarse + 0.75; fine > coarse; fine -= 0.25) {
+          if (hits(centre + fine * d)) {
+            hit = fine;
+            break;
+          }
+        }
         double outside = hit + 0.25;
         for (int i = 0; i < 40 && outside - hit > 1e-4; ++i) {
           const double mid = 0.5 * (hit + outside);
@@ -132,7 +146,10 @@ inline OutlineMeasure measureOutline(const Scene& scene, std::size_t objectIndex
       } else {
         hit = -1.0;
       }
-      if (truthCache) (*truthCache)[static_cast<std::size_t>(k)] = hit;
+      if (truthCache) {
+        (*truthCache)[slot] = hit;
+        (*truthCache)[slot + 1] = start;
+      }
     }
     if (hit <= 0.0) continue;
     meshTs[static_cast<std::size_t>(k)] = meshT;
