@@ -13,6 +13,7 @@
 
 #include "facet/auto_method.hpp"
 #include "facet/gltf.hpp"
+#include "facet_oracle/error_metrics.hpp"
 #include "facet_oracle/reference_renderer.hpp"
 
 namespace facet::study {
@@ -99,44 +100,6 @@ std::vector<MeshCase> meshCases(const std::filesystem::path& models) {
   return cases;
 }
 
-// Per object, the p99 (and mean) over its pixels 2 or more pixels from its outline of the largest
-// per-channel 8-bit difference from the truth; p99 -1 where an object has no such interior.
-struct ObjectError {
-  double p99 = -1.0, mean = 0.0;
-};
-std::vector<ObjectError> objectErrors(const Image& image, const oracle::ReferenceImage& truth,
-                                      std::size_t objects) {
-  std::vector<std::vector<double>> errors(objects);
-  for (int y = 2; y + 2 < truth.height; ++y) {
-    for (int x = 2; x + 2 < truth.width; ++x) {
-      const std::size_t p = truth.index(x, y);
-      const int object = truth.objectId[p];
-      if (object < 0 || truth.nearDepthTie[p]) continue;
-      bool inside = true;
-      for (int dy = -2; dy <= 2 && inside; ++dy)
-        for (int dx = -2; dx <= 2 && inside; ++dx)
-          inside = truth.objectId[truth.index(x + dx, y + dy)] == object;
-      if (!inside) continue;
-      int worst = 0;
-      for (std::size_t c = 0; c < 3; ++c)
-        worst =
-            std::max(worst, std::abs(int(image.bytes[4 * p + c]) - int(truth.rgba8[4 * p + c])));
-      errors[static_cast<std::size_t>(object)].push_back(worst);
-    }
-  }
-  std::vector<ObjectError> out(objects);
-  for (std::size_t o = 0; o < objects; ++o) {
-    auto& e = errors[o];
-    if (e.size() < 50) continue;  // a sliver: no interior to speak of
-    double sum = 0.0;
-    for (double v : e) sum += v;
-    std::sort(e.begin(), e.end());
-    out[o].p99 = e[static_cast<std::size_t>(std::ceil(0.99 * double(e.size())) - 1.0)];
-    out[o].mean = sum / static_cast<double>(e.size());
-  }
-  return out;
-}
-
 double medianFrameMs(Renderer& renderer, const Scene& scene, const RenderSettings& settings,
                      int frames) {
   std::vector<double> ms;
@@ -166,7 +129,7 @@ MeshStudy meshSweep(Study& study, bool quick, const std::filesystem::path& model
       const oracle::ReferenceImage truth =
           oracle::renderReference(c.scene, size, size, ShadingMethod::Phong);
       const std::size_t objects = c.scene.objects.size();
-      std::vector<std::vector<ObjectError>> uniform;
+      std::vector<std::vector<oracle::ObjectError>> uniform;
       std::vector<Scene> uniformScenes;
       for (ShadingMethod method : kMethods) {
         Scene s = c.scene;
@@ -175,10 +138,10 @@ MeshStudy meshSweep(Study& study, bool quick, const std::filesystem::path& model
         const std::uint64_t triangles = renderer.lastFrameStats().triangles;
         renderer.renderOnly(s, settings);
         const double ms = medianFrameMs(renderer, s, settings, study.frames);
-        uniform.push_back(objectErrors(image, truth, objects));
+        uniform.push_back(oracle::objectErrors(image, truth, objects));
         double worst = -1.0, sumP99 = 0.0, sumMean = 0.0;
         int counted = 0;
-        for (const ObjectError& e : uniform.back()) {
+        for (const oracle::ObjectError& e : uniform.back()) {
           if (e.p99 < 0.0) continue;
           worst = std::max(worst, e.p99);
           sumP99 += e.p99;
@@ -197,13 +160,14 @@ MeshStudy meshSweep(Study& study, bool quick, const std::filesystem::path& model
         Scene chosen = c.scene;
         const auto choices = chooseAutomatically(chosen, size, size, {e, kOutlineIgnored});
         applyChoices(chosen, choices);
-        const std::vector<ObjectError> measured =
-            objectErrors(renderer.render(chosen, settings), truth, objects);
+        const std::vector<oracle::ObjectError> measured =
+            oracle::objectErrors(renderer.render(chosen, settings), truth, objects);
         // The cheapest single method within E on every object (Phong is the truth, so one is).
         std::optional<std::size_t> cheapest;
         for (std::size_t m = 0; m < 3 && !cheapest; ++m) {
           const auto& q = uniform[m];
-          if (std::all_of(q.begin(), q.end(), [&](const ObjectError& v) { return v.p99 <= e; }))
+          if (std::all_of(q.begin(), q.end(),
+                          [&](const oracle::ObjectError& v) { return v.p99 <= e; }))
             cheapest = m;
         }
         double autoMs = 0.0, cheapestMs = 0.0;

@@ -8,6 +8,21 @@
 
 namespace facet::study {
 
+namespace {
+
+// A case of the training grid: its size, and the lecture's light for the sphere's near light.
+Case trainingCase(const std::string& scene, LightPlacement light, double shininess, bool quick) {
+  Case c;
+  c.scene = scene;
+  c.light = light;
+  c.shininess = shininess;
+  c.size = quick ? 96 : 256;
+  c.lectureLight = scene == "sphere" && light == LightPlacement::PointNear;
+  return c;
+}
+
+}  // namespace
+
 std::vector<Point> trainingSweep(Study& study, bool quick, Clock::time_point studyStart) {
   const std::vector<double> trainShininess =
       quick ? std::vector<double>{10, 160} : std::vector<double>{2, 10, 40, 160, 500};
@@ -15,12 +30,7 @@ std::vector<Point> trainingSweep(Study& study, bool quick, Clock::time_point stu
   for (const std::string scene : kScenes) {
     for (LightPlacement light : kPlacements) {
       for (double shininess : trainShininess) {
-        Case c;
-        c.scene = scene;
-        c.light = light;
-        c.shininess = shininess;
-        c.size = quick ? 96 : 256;
-        c.lectureLight = scene == "sphere" && light == LightPlacement::PointNear;
+        const Case c = trainingCase(scene, light, shininess, quick);
         for (const Shape& shape : studyLadder(scene, quick)) {
           for (ShadingMethod method : kMethods)
             train.push_back(study.measure("train", c, shape, method, true));
@@ -124,12 +134,7 @@ std::vector<Point> clampSweep(Study& study, bool quick) {
   for (const std::string scene : kScenes) {
     for (LightPlacement light : kPlacements) {
       for (double shininess : quick ? std::vector<double>{10} : std::vector<double>{10, 160}) {
-        Case c;
-        c.scene = scene;
-        c.light = light;
-        c.shininess = shininess;
-        c.size = quick ? 96 : 256;
-        c.lectureLight = scene == "sphere" && light == LightPlacement::PointNear;
+        const Case c = trainingCase(scene, light, shininess, quick);
         for (const Shape& shape : studyLadder(scene, quick))
           points.push_back(
               study.measure("clamp", c, shape, ShadingMethod::Gouraud, true, nullptr, vertex));

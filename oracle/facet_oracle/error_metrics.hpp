@@ -12,11 +12,14 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "facet/image.hpp"
 #include "facet_oracle/ray_caster.hpp"
+#include "facet_oracle/reference_renderer.hpp"
 
 namespace facet::oracle {
 
@@ -36,5 +39,17 @@ struct ErrorStats {
 // `object` restricts the interior to one object's pixels (-1: all objects).
 ErrorStats measureError(const facet::Image& actual, const RayCastImage& truth,
                         const glm::vec4& background, int object = -1);
+
+// A mesh has no truer surface than itself: against a CPU reference of the same meshes
+// (renderReference, e.g. Phong on them), per object of the scene, the error of `actual` over the
+// object's pixels 2 or more pixels from its outline (the 5 x 5 neighbourhood shows only that
+// object) and not near a depth tie: the largest per-channel 8-bit difference from the reference's
+// `rgba8`. `p99` is -1 where an object has fewer than 50 such pixels (a sliver: no interior).
+struct ObjectError {
+  long pixels = 0;
+  double p99 = -1.0, mean = 0.0;
+};
+std::vector<ObjectError> objectErrors(const facet::Image& actual, const ReferenceImage& reference,
+                                      std::size_t objects);
 
 }  // namespace facet::oracle

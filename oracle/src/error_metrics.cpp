@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 namespace facet::oracle {
@@ -96,6 +97,41 @@ ErrorStats measureError(const facet::Image& actual, const RayCastImage& truth,
     stats.silhouetteP99 = percentileOf(silhouette, 0.99);
   }
   return stats;
+}
+
+std::vector<ObjectError> objectErrors(const facet::Image& actual, const ReferenceImage& reference,
+                                      std::size_t objects) {
+  std::vector<std::vector<double>> errors(objects);
+  for (int y = 2; y + 2 < reference.height; ++y) {
+    for (int x = 2; x + 2 < reference.width; ++x) {
+      const std::size_t p = reference.index(x, y);
+      const int object = reference.objectId[p];
+      if (object < 0 || static_cast<std::size_t>(object) >= objects || reference.nearDepthTie[p])
+        continue;
+      bool inside = true;
+      for (int dy = -2; dy <= 2 && inside; ++dy)
+        for (int dx = -2; dx <= 2 && inside; ++dx)
+          inside = reference.objectId[reference.index(x + dx, y + dy)] == object;
+      if (!inside) continue;
+      int worst = 0;
+      for (std::size_t c = 0; c < 3; ++c)
+        worst = std::max(worst,
+                         std::abs(int(actual.bytes[4 * p + c]) - int(reference.rgba8[4 * p + c])));
+      errors[static_cast<std::size_t>(object)].push_back(worst);
+    }
+  }
+  std::vector<ObjectError> out(objects);
+  for (std::size_t o = 0; o < objects; ++o) {
+    std::vector<double>& e = errors[o];
+    out[o].pixels = static_cast<long>(e.size());
+    if (e.size() < 50) continue;
+    double sum = 0.0;
+    for (double v : e) sum += v;
+    std::sort(e.begin(), e.end());
+    out[o].p99 = e[static_cast<std::size_t>(std::ceil(0.99 * double(e.size())) - 1.0)];
+    out[o].mean = sum / static_cast<double>(e.size());
+  }
+  return out;
 }
 
 }  // namespace facet::oracle

@@ -20,6 +20,7 @@
 
 #include "facet/auto_method.hpp"
 #include "facet/gltf.hpp"
+#include "facet_oracle/error_metrics.hpp"
 #include "facet_oracle/reference_renderer.hpp"
 #include "gpu_test.hpp"
 #include "test_scenes.hpp"
@@ -36,31 +37,9 @@ const glm::vec4 kNoBackground{0.0f, 0.0f, 0.0f, 0.0f};
 // the largest per-channel 8-bit difference from the reference; -1 where it has none.
 std::vector<double> objectP99(const Image& image, const oracle::ReferenceImage& truth,
                               std::size_t objects) {
-  std::vector<std::vector<double>> errors(objects);
-  for (int y = 2; y + 2 < truth.height; ++y) {
-    for (int x = 2; x + 2 < truth.width; ++x) {
-      const std::size_t p = truth.index(x, y);
-      const int object = truth.objectId[p];
-      if (object < 0 || truth.nearDepthTie[p]) continue;
-      bool inside = true;
-      for (int dy = -2; dy <= 2 && inside; ++dy)
-        for (int dx = -2; dx <= 2 && inside; ++dx)
-          inside = truth.objectId[truth.index(x + dx, y + dy)] == object;
-      if (!inside) continue;
-      int worst = 0;
-      for (std::size_t c = 0; c < 3; ++c)
-        worst =
-            std::max(worst, std::abs(int(image.bytes[4 * p + c]) - int(truth.rgba8[4 * p + c])));
-      errors[static_cast<std::size_t>(object)].push_back(worst);
-    }
-  }
-  std::vector<double> p99(objects, -1.0);
-  for (std::size_t o = 0; o < objects; ++o) {
-    auto& e = errors[o];
-    if (e.size() < 50) continue;  // a sliver: no interior to speak of
-    std::sort(e.begin(), e.end());
-    p99[o] = e[static_cast<std::size_t>(std::ceil(0.99 * double(e.size())) - 1.0)];
-  }
+  std::vector<double> p99;
+  for (const oracle::ObjectError& e : oracle::objectErrors(image, truth, objects))
+    p99.push_back(e.p99);
   return p99;
 }
 
