@@ -126,13 +126,18 @@ const Study::EdgeTruth& Study::edgeTruth(const Case& c, const Scene& scene, int 
 
 std::pair<double, double> Study::timePair(const Case& c, const Shape& shapeA, ShadingMethod methodA,
                                           const Shape& shapeB, ShadingMethod methodB, int rounds) {
-  const Scene a = buildScene(c, shapeA, mesh(shapeA));
-  const Scene b = buildScene(c, shapeB, mesh(shapeB));
   RenderSettings settingsA;
   settingsA.width = settingsA.height = c.size;
   settingsA.method = methodA;
   RenderSettings settingsB = settingsA;
   settingsB.method = methodB;
+  return timeScenes(buildScene(c, shapeA, mesh(shapeA)), settingsA,
+                    buildScene(c, shapeB, mesh(shapeB)), settingsB, rounds);
+}
+
+std::pair<double, double> Study::timeScenes(const Scene& a, const RenderSettings& settingsA,
+                                            const Scene& b, const RenderSettings& settingsB,
+                                            int rounds) {
   renderer.renderOnly(a, settingsA);
   renderer.renderOnly(b, settingsB);
   std::vector<double> timesA, timesB;
@@ -182,24 +187,6 @@ Point Study::measure(const std::string& set, const Case& c, const Shape& shape,
   }
   const oracle::RayCastImage& t = truth(c, scene);
   point.error = oracle::measureError(image, t, kBackground, 0);
-  {
-    std::vector<double> covered;
-    double sum = 0.0;
-    for (std::size_t p = 0; p < t.color.size(); ++p) {
-      const bool actual = image.bytes[4 * p + 3] != 0;  // the background's alpha is 0
-      if (!actual && t.objectId[p] < 0) continue;
-      double worst = 0.0;
-      for (int ch = 0; ch < 3; ++ch) {
-        const double truth = t.objectId[p] < 0 ? double(kBackground[ch]) : t.color[p][ch];
-        worst = std::max(worst, std::abs(double(image.bytes[4 * p + static_cast<std::size_t>(ch)]) -
-                                         eightBit(truth)));
-      }
-      covered.push_back(worst);
-      sum += worst;
-    }
-    point.coveredMean = covered.empty() ? 0.0 : sum / static_cast<double>(covered.size());
-    point.coveredP99 = percentile99(covered);
-  }
   point.outline = outline(c, scene);
   if (variant.edgeSupersampling > 0) {
     const EdgeTruth& fine = edgeTruth(c, scene, variant.edgeSupersampling);

@@ -50,13 +50,10 @@ struct Point {
   Shape shape;
   Variant variant;
   std::uint64_t triangles = 0;
-  double ms = 0.0;          // median wall ms of renderOnly (record + submit + wait), after warm-up
-  double gpuMs = 0.0;       // median submit-to-fence
-  double pipelineMs = 0.0;  // pipeline creation paid by the first frame of this point
-  oracle::ErrorStats error;
-  // Every pixel that either image covers (interior and silhouette together), largest channel
-  // difference from the one-ray truth, 1/255.
-  double coveredMean = 0.0, coveredP99 = 0.0;
+  double ms = 0.0;           // median wall ms of renderOnly (record + submit + wait), after warm-up
+  double gpuMs = 0.0;        // median submit-to-fence
+  double pipelineMs = 0.0;   // pipeline creation paid by the first frame of this point
+  oracle::ErrorStats error;  // interior, silhouette, and every covered pixel (coveredP99)
   // The geometric outline: how far the mesh's projected outline lies inside the true one, in
   // pixels (outline_measure.hpp), and what auto's estimate predicts (AutoFeatures::outlinePx).
   OutlineMeasure outline;
@@ -98,6 +95,9 @@ struct Study {
   // the machine: the held-out comparison of auto against the cheapest swept configuration.
   std::pair<double, double> timePair(const Case& c, const Shape& shapeA, ShadingMethod methodA,
                                      const Shape& shapeB, ShadingMethod methodB, int rounds);
+  // The same for any two scenes and settings (the mesh cases).
+  std::pair<double, double> timeScenes(const Scene& a, const RenderSettings& settingsA,
+                                       const Scene& b, const RenderSettings& settingsB, int rounds);
   // Renders, times (when `timed`) and measures one configuration; `keep` receives the image.
   Point measure(const std::string& set, const Case& c, const Shape& shape, ShadingMethod method,
                 bool timed, Image* keep = nullptr, const Variant& variant = {});

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -172,16 +173,8 @@ MeshStudy meshSweep(Study& study, bool quick, const std::filesystem::path& model
         }
         double autoMs = 0.0, cheapestMs = 0.0;
         if (cheapest) {
-          const Scene& reference = uniformScenes[*cheapest];
-          renderer.renderOnly(chosen, settings);
-          renderer.renderOnly(reference, settings);
-          std::vector<double> a, b;
-          for (int round = 0; round < 3; ++round) {
-            a.push_back(medianFrameMs(renderer, chosen, settings, study.frames));
-            b.push_back(medianFrameMs(renderer, reference, settings, study.frames));
-          }
-          autoMs = median(a);
-          cheapestMs = median(b);
+          std::tie(autoMs, cheapestMs) =
+              study.timeScenes(chosen, settings, uniformScenes[*cheapest], settings, 3);
           result.autoTotal += autoMs;
           result.cheapestTotal += cheapestMs;
         }

@@ -5,12 +5,12 @@
 // projected triangle (exact, in the renderer's continuous screen coordinates), the truth's the
 // farthest point whose pixel ray meets the true surface (oracle::intersectShape; a scan inwards
 // from beyond the mesh's by whole pixels, then by 1/4 pixel within the last one, then bisection
-// to 1e-4 pixel). The gap is the distance
-// between the two points times |cos| of the angle between the ray and the true outline's normal
-// there (from the neighbouring directions' points): the distance across the outline, not along
-// the ray, which on a spout or a handle, whose outline runs nearly along the ray, would be many
-// times the distance across it. (On a circle seen from its centre the factor is 1.) The outer
-// outline only: a torus's hole, or a teapot's handle seen through, are not measured.
+// to 1e-4 pixel). The gap is the distance between the two points times |cos| of the angle
+// between the ray and the true outline's normal there (from the neighbouring directions'
+// points): the distance across the outline, not along the ray, which on a spout or a handle,
+// whose outline runs nearly along the ray, would be many times the distance across it. (On a
+// circle seen from its centre the factor is 1.) The outer outline only: a torus's hole, or a
+// teapot's handle seen through, are not measured.
 //
 // Header-only so that tests/unit/auto_outline_test.cpp measures with the same code as the study.
 #pragma once

@@ -40,8 +40,8 @@ std::string csvRow(const Point& p) {
       e.silhouetteShareOver2, f.normalTurn, f.lightTurn, f.viewTurn, f.spotSharpness,
       f.screenRadiusPx, f.edgePx, f.estimatedP99[static_cast<std::size_t>(p.method)], p.z,
       p.peakTruth, p.peakActual, p.variant.samples,
-      p.method == ShadingMethod::Gouraud ? toString(p.variant.clamp) : "", p.coveredMean,
-      p.coveredP99, f.outlinePx, p.outline.maxPx, p.outline.p99Px, p.outline.meanPx, p.edge.pixels,
+      p.method == ShadingMethod::Gouraud ? toString(p.variant.clamp) : "", e.coveredMean,
+      e.coveredP99, f.outlinePx, p.outline.maxPx, p.outline.p99Px, p.outline.meanPx, p.edge.pixels,
       p.edge.mean, p.edge.p99, p.edge.max);
   return row;
 }

@@ -34,6 +34,9 @@ struct ErrorStats {
   std::array<double, 3> channelMean{}, channelP99{}, channelMax{};
   // Silhouette:
   double silhouetteMean = 0.0, silhouetteP99 = 0.0, silhouetteShareOver2 = 0.0;
+  // Interior and silhouette together: every pixel either image covers (what a viewer sees
+  // first, the faceted outline included).
+  double coveredMean = 0.0, coveredP99 = 0.0;
 };
 
 // `object` restricts the interior to one object's pixels (-1: all objects).

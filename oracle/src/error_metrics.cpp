@@ -77,6 +77,14 @@ ErrorStats measureError(const facet::Image& actual, const RayCastImage& truth,
   }
   stats.interiorPixels = static_cast<long>(interior.size());
   stats.silhouettePixels = static_cast<long>(silhouette.size());
+  std::vector<double> covered = interior;
+  covered.insert(covered.end(), silhouette.begin(), silhouette.end());
+  if (!covered.empty()) {
+    double s = 0.0;
+    for (double v : covered) s += v;
+    stats.coveredMean = s / static_cast<double>(covered.size());
+    stats.coveredP99 = percentileOf(covered, 0.99);
+  }
   if (!interior.empty()) {
     const double n = static_cast<double>(interior.size());
     stats.mean = sum / n;

@@ -52,15 +52,17 @@ Scene peerScene() {
   return scene;
 }
 
-// Pixels of an 8-bit image other than the background (measureError's "covered").
+// Whether the pixel at byte offset `p` of an 8-bit image differs from the background
+// (measureError's "covered").
+bool covers(const Image& image, std::size_t p, const glm::vec4& background) {
+  for (std::size_t c = 0; c < 4; ++c)
+    if (image.bytes[p + c] != std::lround(background[int(c)] * 255.0f)) return true;
+  return false;
+}
+
 double coveredPixels(const Image& image, const glm::vec4& background) {
   long covered = 0;
-  for (std::size_t p = 0; p < image.bytes.size(); p += 4) {
-    bool differs = false;
-    for (std::size_t c = 0; c < 4; ++c)
-      differs |= image.bytes[p + c] != std::lround(background[int(c)] * 255.0f);
-    covered += differs;
-  }
+  for (std::size_t p = 0; p < image.bytes.size(); p += 4) covered += covers(image, p, background);
   return double(covered);
 }
 
@@ -100,15 +102,10 @@ glm::dvec2 highlightCentre(const oracle::RayCastImage& truth) {
 // cover.
 double meanDifference(const Image& a, const glm::vec4& backgroundA, const Image& b,
                       const glm::vec4& backgroundB) {
-  const auto covered = [](const Image& image, std::size_t p, const glm::vec4& background) {
-    for (std::size_t c = 0; c < 4; ++c)
-      if (image.bytes[p + c] != std::lround(background[int(c)] * 255.0f)) return true;
-    return false;
-  };
   double sum = 0.0;
   long n = 0;
   for (std::size_t p = 0; p < a.bytes.size() && p < b.bytes.size(); p += 4) {
-    if (!covered(a, p, backgroundA) || !covered(b, p, backgroundB)) continue;
+    if (!covers(a, p, backgroundA) || !covers(b, p, backgroundB)) continue;
     int most = 0;
     for (std::size_t c = 0; c < 3; ++c)
       most = std::max(most, std::abs(a.bytes[p + c] - b.bytes[p + c]));
